@@ -1,0 +1,24 @@
+#pragma once
+// The subcommands of the drillsim executable. Each returns the process exit code:
+// 0 done, 1 the simulation failed, 2 bad input (see docs/cli.md).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace drillsim::app {
+
+struct RunOptions {
+  std::filesystem::path scene;
+  std::filesystem::path out_dir;  // empty: out/<scene file stem>
+  std::vector<std::string> overrides;
+  int threads = 0;                // 0: all cores
+  bool quiet = false;
+  bool no_plots = false;
+};
+
+int run_command(const RunOptions& opt);
+int validate_command(const std::filesystem::path& scene, const std::vector<std::string>& overrides);
+int info_command(const std::filesystem::path& file);
+int plot_command(const std::filesystem::path& dir);
+
+}  // namespace drillsim::app

@@ -1,0 +1,27 @@
+#include "app/scene_registry.hpp"
+
+#include <map>
+
+#include "app/scenes/scene_factories.hpp"
+
+namespace drillsim::app {
+namespace {
+const std::map<std::string, SceneFactory>& registry() {
+  // One entry per scene kind; each factory lives in app/scenes/<kind>_scene.cpp.
+  static const std::map<std::string, SceneFactory> r = {
+  };
+  return r;
+}
+}  // namespace
+
+SceneFactory find_scene_factory(const std::string& kind) {
+  const auto it = registry().find(kind);
+  return it == registry().end() ? nullptr : it->second;
+}
+
+std::vector<std::string> scene_kinds() {
+  std::vector<std::string> out;
+  for (const auto& [k, f] : registry()) out.push_back(k);
+  return out;
+}
+}  // namespace drillsim::app

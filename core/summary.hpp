@@ -1,0 +1,32 @@
+#pragma once
+// The run summary: flat keys with the unit in the name ("rop_m_per_h", "ucs_Pa"), written as
+// summary.json. Keys keep the order they were added in, so the file reads top to bottom.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace drillsim {
+
+class Summary {
+ public:
+  Summary();
+  void set(const std::string& key, double value);
+  void set(const std::string& key, std::int64_t value);
+  void set(const std::string& key, int value) { set(key, static_cast<std::int64_t>(value)); }
+  void set(const std::string& key, std::size_t value) { set(key, static_cast<std::int64_t>(value)); }
+  void set(const std::string& key, bool value);
+  void set(const std::string& key, const std::string& value);
+  void set(const std::string& key, const char* value) { set(key, std::string(value)); }
+  bool has(const std::string& key) const { return j_.contains(key); }
+  double number(const std::string& key) const;
+  const nlohmann::ordered_json& json() const { return j_; }
+  /// Writes the summary atomically (see atomic_file.hpp).
+  void write(const std::filesystem::path& file) const;
+
+ private:
+  nlohmann::ordered_json j_;
+};
+
+}  // namespace drillsim

@@ -1,0 +1,4 @@
+# drillsim_drillstring: the lumped axial-torsional chain integrated with SUNDIALS CVODE.
+# Depends on drillsim_core and SUNDIALS only (never on bit_model: the bit is an interface).
+drillsim_module(NAME drillsim_drillstring DEPS drillsim_core
+                SUNDIALS::cvode SUNDIALS::sunlinsolband SUNDIALS::sunmatrixband SUNDIALS::nvecserial)
