@@ -21,3 +21,8 @@ drillsim_test_suite(test_dem dem drillsim_dem)
 drillsim_test_suite(test_bit bit drillsim_bit)
 drillsim_test_suite(test_drillstring drillstring drillsim_drillstring)
 drillsim_test_suite(test_app app drillsim_app)
+
+# Command-line tests run the real executable.
+if(TARGET test_app)
+  add_dependencies(test_app drillsim)
+endif()
