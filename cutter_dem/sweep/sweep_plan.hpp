@@ -1,0 +1,44 @@
+#pragma once
+// The plan of a table sweep: the grid of (F, V, BHP) points, and the realisations (specimen
+// seeds) run at each point. One unit of work — a "run" — is one realisation at one grid point,
+// so a sweep can be killed and resumed, and shared among processes, at that granularity.
+//
+// Seeds: realisation s at every grid point uses the same specimen seed derive(base_seed, s)
+// (common random numbers). Differences between neighbouring grid points then reflect the change of
+// F, V or BHP and not a change of specimen, which keeps the table's slopes smooth; the spread over
+// realisations still measures the specimen-to-specimen scatter.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/surrogate_table.hpp"
+
+namespace drillsim::dem {
+
+struct SweepPlan {
+  std::vector<TableAxis> axes;   // force_N_per_m, speed_m_per_s, bhp_Pa (in this order)
+  int realisations = 1;          // seeds per grid point
+  std::uint64_t base_seed = 1;   // seeds are derived from it
+  /// Number of grid points (product of the axis sizes).
+  std::size_t point_count() const;
+  /// Number of runs: points × realisations.
+  std::size_t run_count() const { return point_count() * static_cast<std::size_t>(realisations); }
+};
+
+/// One unit of work.
+struct SweepRun {
+  std::size_t index = 0;         // run index: point * realisations + realisation
+  std::size_t point = 0;         // row-major grid point (as SurrogateTable::flat_index)
+  int realisation = 0;
+  std::uint64_t seed = 0;        // specimen seed
+  std::vector<double> coords;    // the point's value on each axis (SI), in axis order
+};
+
+/// All runs of a plan in index order.
+std::vector<SweepRun> enumerate_runs(const SweepPlan& plan);
+
+/// Evenly spaced (linear) or geometrically spaced (log) values from `from` to `to` inclusive.
+/// Log spacing needs from > 0. One point gives {from}.
+std::vector<double> spaced_values(double from, double to, int points, bool log_spacing);
+
+}  // namespace drillsim::dem

@@ -1,0 +1,71 @@
+#include "cutter_dem/sweep/table_assembly.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/hash.hpp"
+
+namespace drillsim::dem {
+
+SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, const std::string& recipe) {
+  SurrogateTable table(plan.axes);
+  table.recipe = recipe;
+  table.recipe_hash = recipe_hash(recipe);
+  const std::size_t R = static_cast<std::size_t>(plan.realisations);
+  const std::vector<SweepRun> runs = enumerate_runs(plan);
+  for (std::size_t p = 0; p < plan.point_count(); ++p) {
+    TableCase info;
+    std::vector<RunRecord> recs;
+    std::string reasons;
+    bool missing = false;
+    for (std::size_t s = 0; s < R; ++s) {
+      const SweepRun& run = runs[p * R + s];
+      info.seeds.push_back(run.seed);
+      const auto rec = store.load(run.index);
+      if (!rec) {
+        missing = true;
+        continue;
+      }
+      info.wall_seconds += rec->wall_seconds;
+      if (!rec->ok) {
+        reasons += fmt::format("{}seed {}: {}", reasons.empty() ? "" : "; ", run.seed, rec->failure_reason);
+        continue;
+      }
+      recs.push_back(*rec);
+    }
+    if (missing) continue;  // stays pending
+    if (!reasons.empty()) {
+      info.status = CaseStatus::failed;
+      info.failure_reason = reasons;
+      table.set_failed(p, info);
+      continue;
+    }
+    auto mean_and_se = [&](auto field, auto own_se) {
+      double m = 0;
+      for (const auto& r : recs) m += field(r);
+      m /= static_cast<double>(recs.size());
+      if (recs.size() == 1) return std::pair<double, double>{m, own_se(recs.front())};
+      double ss = 0;
+      for (const auto& r : recs) ss += (field(r) - m) * (field(r) - m);
+      const double sd = std::sqrt(ss / static_cast<double>(recs.size() - 1));
+      return std::pair<double, double>{m, sd / std::sqrt(static_cast<double>(recs.size()))};
+    };
+    const auto [d, dse] = mean_and_se([](const RunRecord& r) { return r.mean_cut_depth_m; },
+                                      [](const RunRecord& r) { return r.mean_cut_depth_stderr_m; });
+    const auto [h, hse] = mean_and_se([](const RunRecord& r) { return r.mean_horizontal_force_N_per_m; },
+                                      [](const RunRecord& r) { return r.mean_horizontal_force_stderr_N_per_m; });
+    double ct = 0, cs = 0;
+    for (const auto& r : recs) {
+      ct += static_cast<double>(r.cracks_tensile);
+      cs += static_cast<double>(r.cracks_shear);
+    }
+    info.tensile_cracks = std::llround(ct / static_cast<double>(recs.size()));
+    info.shear_cracks = std::llround(cs / static_cast<double>(recs.size()));
+    info.status = CaseStatus::done;
+    table.set_case(p, CaseValues{d, dse, h, hse}, info);
+  }
+  return table;
+}
+
+}  // namespace drillsim::dem

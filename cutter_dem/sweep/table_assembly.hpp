@@ -1,0 +1,21 @@
+#pragma once
+// Turns the stored runs of a finished sweep into a surrogate table.
+//
+// At each grid point with R realisations:
+//   value = mean over the realisations of each run's steady-state mean;
+//   std   = the standard error of that value: for R >= 2, the sample standard deviation over the
+//           realisations divided by sqrt(R) (it contains the within-run noise as well as the
+//           specimen scatter); for R = 1, the run's own batch-means standard error.
+// A point is failed when any of its runs failed (a divergence at one seed is a warning about the
+// whole point), or missing when a run has not been stored yet.
+#include <string>
+
+#include "core/surrogate_table.hpp"
+#include "cutter_dem/sweep/run_store.hpp"
+#include "cutter_dem/sweep/sweep_plan.hpp"
+
+namespace drillsim::dem {
+
+SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, const std::string& recipe);
+
+}  // namespace drillsim::dem

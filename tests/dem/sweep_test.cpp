@@ -1,0 +1,144 @@
+// Table sweeps: a killed and resumed sweep gives the same table as an uninterrupted one; a failed
+// run is recorded and the sweep goes on; dealing the runs to 2 processes or 2 threads gives the
+// same table as 1; realisations combine into a mean and a standard error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "cutter_dem/sweep/sweep_runner.hpp"
+#include "cutter_dem/sweep/table_assembly.hpp"
+
+using namespace drillsim;
+using namespace drillsim::dem;
+namespace fs = std::filesystem;
+
+namespace {
+
+SweepPlan tiny_plan(int realisations = 1) {
+  SweepPlan p;
+  p.axes = {{table_axis::force, {0.5e6, 1e6, 2e6}}, {table_axis::speed, {1.0, 2.0}}, {table_axis::bhp, {0.0, 20e6}}};
+  p.realisations = realisations;
+  p.base_seed = 42;
+  return p;
+}
+
+// A stand-in for the DEM: a smooth law plus seed-dependent "noise", so that tests can tell whether
+// each run got its own inputs and seed. Fails (as a divergence would) at F = 2 MN/m, V = 2, BHP = 20 MPa.
+RunRecord fake_run(const SweepRun& r) {
+  const double F = r.coords[0], V = r.coords[1], P = r.coords[2];
+  if (F == 2e6 && V == 2.0 && P == 20e6) throw SimulationError("diverged at step 10 (t = 1e-6 s)");
+  RunRecord rec;
+  const double noise = static_cast<double>(r.seed % 1000) * 1e-9;
+  rec.mean_cut_depth_m = F / 1e9 / (1 + P / 50e6) + noise;
+  rec.mean_cut_depth_stderr_m = 1e-6;
+  rec.mean_horizontal_force_N_per_m = 0.6 * F + V;
+  rec.mean_horizontal_force_stderr_N_per_m = 100.0;
+  rec.cracks_tensile = 10;
+  rec.cracks_shear = 2;
+  return rec;
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("drillsim_sweep_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+void expect_same_fields(const SurrogateTable& a, const SurrogateTable& b) {
+  ASSERT_EQ(a.case_count(), b.case_count());
+  for (std::size_t i = 0; i < a.case_count(); ++i) {
+    EXPECT_EQ(a.case_info(i).status, b.case_info(i).status) << i;
+    const auto va = a.values(i), vb = b.values(i);
+    if (a.is_missing(i)) continue;
+    EXPECT_EQ(va.cut_depth_m, vb.cut_depth_m) << i;  // bit for bit
+    EXPECT_EQ(va.cut_depth_std_m, vb.cut_depth_std_m) << i;
+    EXPECT_EQ(va.horizontal_force_N_per_m, vb.horizontal_force_N_per_m) << i;
+  }
+}
+
+}  // namespace
+
+TEST(TableSweep, KilledAndResumedSweepGivesTheSameTable) {
+  const SweepPlan plan = tiny_plan();
+  const RunStore whole(fresh("whole"), "abc", plan.run_count());
+  run_sweep(plan, whole, fake_run, {});
+  const SurrogateTable reference = assemble_table(plan, whole, "recipe");
+
+  const RunStore broken(fresh("resumed"), "abc", plan.run_count());
+  const auto first = run_sweep(plan, broken, fake_run, {}, 5);  // "killed" after 5 runs
+  EXPECT_EQ(first.ran, 5u);
+  EXPECT_GT(assemble_table(plan, broken, "recipe").cases_missing(), 1u);
+  const auto second = run_sweep(plan, broken, fake_run, {});
+  EXPECT_EQ(second.skipped, 5u);
+  EXPECT_EQ(second.ran, plan.run_count() - 5);
+  expect_same_fields(reference, assemble_table(plan, broken, "recipe"));
+}
+
+TEST(TableSweep, FailedRunIsRecordedWithItsReasonAndTheSweepGoesOn) {
+  const SweepPlan plan = tiny_plan();
+  const RunStore store(fresh("failed"), "abc", plan.run_count());
+  const auto res = run_sweep(plan, store, fake_run, {});
+  EXPECT_EQ(res.failed, 1u);
+  EXPECT_EQ(res.ran, plan.run_count());
+  const SurrogateTable t = assemble_table(plan, store, "recipe");
+  EXPECT_EQ(t.cases_failed(), 1u);
+  const std::size_t bad = t.flat_index({2, 1, 1});
+  EXPECT_TRUE(t.is_missing(bad));
+  EXPECT_NE(t.case_info(bad).failure_reason.find("diverged at step 10"), std::string::npos);
+  EXPECT_TRUE(std::isnan(t.values(bad).cut_depth_m));
+  EXPECT_FALSE(t.is_missing(t.flat_index({2, 1, 0})));
+}
+
+TEST(TableSweep, TwoProcessesOrTwoThreadsGiveTheSameTableAsOne) {
+  const SweepPlan plan = tiny_plan(2);
+  const RunStore one(fresh("one"), "abc", plan.run_count());
+  run_sweep(plan, one, fake_run, {0, 1, 1});
+  const RunStore two(fresh("two"), "abc", plan.run_count());
+  const auto a = run_sweep(plan, two, fake_run, {0, 2, 1});
+  const auto b = run_sweep(plan, two, fake_run, {1, 2, 2});
+  EXPECT_EQ(a.ran + b.ran, plan.run_count());
+  EXPECT_GT(a.ran, 0u);
+  EXPECT_GT(b.ran, 0u);
+  expect_same_fields(assemble_table(plan, one, "r"), assemble_table(plan, two, "r"));
+}
+
+TEST(TableSweep, RealisationsCombineIntoMeanAndStandardError) {
+  const SweepPlan plan = tiny_plan(3);
+  const RunStore store(fresh("real"), "abc", plan.run_count());
+  run_sweep(plan, store, fake_run, {});
+  const SurrogateTable t = assemble_table(plan, store, "r");
+  const auto runs = enumerate_runs(plan);
+  const std::size_t p = t.flat_index({1, 0, 0});
+  double m = 0, ss = 0;
+  for (int s = 0; s < 3; ++s) m += fake_run(runs[p * 3 + static_cast<std::size_t>(s)]).mean_cut_depth_m;
+  m /= 3;
+  for (int s = 0; s < 3; ++s) {
+    const double d = fake_run(runs[p * 3 + static_cast<std::size_t>(s)]).mean_cut_depth_m - m;
+    ss += d * d;
+  }
+  EXPECT_DOUBLE_EQ(t.values(p).cut_depth_m, m);
+  EXPECT_NEAR(t.values(p).cut_depth_std_m, std::sqrt(ss / 2) / std::sqrt(3.0), 1e-18);
+  EXPECT_EQ(t.case_info(p).seeds.size(), 3u);
+  // Common random numbers: realisation s uses the same seed at every grid point.
+  EXPECT_EQ(runs[0].seed, runs[3].seed);
+  EXPECT_NE(runs[0].seed, runs[1].seed);
+}
+
+TEST(TableSweep, StoreOfAnotherRecipeIsRefused) {
+  const SweepPlan plan = tiny_plan();
+  const fs::path d = fresh("other");
+  const RunStore a(d, "recipe-a", plan.run_count());
+  EXPECT_THROW(RunStore(d, "recipe-b", plan.run_count()), InputError);
+}
+
+TEST(TableSweep, SpacedValuesAreLinearOrGeometricWithExactEnds) {
+  const auto lin = spaced_values(1.0, 3.0, 5, false);
+  EXPECT_DOUBLE_EQ(lin[1], 1.5);
+  const auto lg = spaced_values(1e5, 1e7, 3, true);
+  EXPECT_DOUBLE_EQ(lg[0], 1e5);
+  EXPECT_NEAR(lg[1], 1e6, 1e-6);
+  EXPECT_DOUBLE_EQ(lg[2], 1e7);
+  EXPECT_EQ(spaced_values(2.0, 9.0, 1, false), std::vector<double>{2.0});
+}
