@@ -2,10 +2,12 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/mpi_session.hpp"
 #include "core/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace drillsim::app;
+  const MpiSession mpi(&argc, &argv);
   CLI::App cli{"drillsim: a coupled full-bit drilling simulator for PDC bits\n"
                "(2D bonded-particle DEM of one cutter -> surrogate tables -> full-bit model -> drillstring ODE)"};
   cli.set_version_flag("--version", drillsim::version_string());

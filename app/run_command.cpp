@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "app/mpi_session.hpp"
 #include "app/scene_registry.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
@@ -60,6 +61,12 @@ int run_command(const RunOptions& opt) {
   ctx.threads = opt.threads > 0 ? opt.threads : omp_get_num_procs();
   ctx.quiet = opt.quiet;
   ctx.make_plots = !opt.no_plots;
+  if (const MpiSession* mpi = MpiSession::current()) {
+    ctx.process = mpi->rank();
+    ctx.process_count = mpi->size();
+  }
+  const bool writer = ctx.process == 0;  // with MPI, only the first process writes the outputs
+  if (!writer) Progress::set_quiet(true);
   omp_set_num_threads(ctx.threads);
   inform(fmt::format("{}: {} -> {}", version_string(), p.scene->describe(), ctx.out_dir.string()));
 
@@ -67,10 +74,11 @@ int run_command(const RunOptions& opt) {
   summary.set("scene", p.kind);
   summary.set("scene_file", fs::absolute(opt.scene).lexically_normal().string());
   summary.set("threads", ctx.threads);
+  summary.set("processes", ctx.process_count);
   const auto t0 = std::chrono::steady_clock::now();
   try {
     fs::create_directories(ctx.out_dir);
-    write_text_atomically(ctx.out_dir / "scene.resolved.yaml",
+    if (writer) write_text_atomically(ctx.out_dir / "scene.resolved.yaml",
                           fmt::format("# {} resolved from {} with every default filled in\n{}", version_string(),
                                       opt.scene.string(), p.resolved_yaml));
     p.scene->run(ctx, summary);
@@ -78,7 +86,7 @@ int run_command(const RunOptions& opt) {
     report_error("simulation failed", e);
     summary.set("status", "failed");
     summary.set("error", e.what());
-    summary.write(ctx.out_dir / "summary.json");
+    if (writer) summary.write(ctx.out_dir / "summary.json");
     return 1;
   } catch (const InputError& e) {
     report_error("bad input", e);
@@ -90,6 +98,7 @@ int run_command(const RunOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!summary.has("wall_seconds")) summary.set("wall_seconds", wall);
   summary.set("status", "done");
+  if (!writer) return 0;
   summary.write(ctx.out_dir / "summary.json");
   if (ctx.make_plots) plot_command(ctx.out_dir);
   inform(fmt::format("done in {:.1f} s: {}", wall, (ctx.out_dir / "summary.json").string()));

@@ -20,6 +20,8 @@ struct RunContext {
   int threads = 1;                   // OpenMP threads (results do not depend on it)
   bool quiet = false;
   bool make_plots = true;            // run the plot script after the run
+  int process = 0;                   // MPI rank (0 without MPI); only process 0 writes outputs
+  int process_count = 1;             // MPI size
 };
 
 class Scene {
