@@ -1,0 +1,339 @@
+#include "core/surrogate_table.hpp"
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/hdf5_io.hpp"
+#include "core/version.hpp"
+
+namespace drillsim {
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+// Field datasets, named as in the design (unit in the name).
+constexpr const char* depth_path = "/mean_cut_depth_m";
+constexpr const char* depth_std_path = "/mean_cut_depth_std_m";
+constexpr const char* horizontal_path = "/mean_horizontal_force_N_per_m";
+constexpr const char* horizontal_std_path = "/mean_horizontal_force_std_N_per_m";
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? sep : "") + v[i];
+  return out;
+}
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t p = s.find(sep, start);
+    out.push_back(s.substr(start, p == std::string::npos ? std::string::npos : p - start));
+    if (p == std::string::npos) break;
+    start = p + 1;
+  }
+  return out;
+}
+}  // namespace
+
+const char* to_string(CaseStatus s) {
+  switch (s) {
+    case CaseStatus::done: return "done";
+    case CaseStatus::failed: return "failed";
+    case CaseStatus::pending: return "pending";
+  }
+  return "?";
+}
+
+std::optional<CaseStatus> case_status_from(const std::string& s) {
+  if (s == "done") return CaseStatus::done;
+  if (s == "failed") return CaseStatus::failed;
+  if (s == "pending") return CaseStatus::pending;
+  return std::nullopt;
+}
+
+SurrogateTable::SurrogateTable(std::vector<TableAxis> axes) : axes_(std::move(axes)) {
+  if (axes_.empty()) throw InputError("surrogate table: no axes");
+  std::set<std::string> names;
+  for (const auto& a : axes_) {
+    if (a.name.empty()) throw InputError("surrogate table: an axis has no name");
+    if (!names.insert(a.name).second) throw InputError(fmt::format("surrogate table: axis '{}' given twice", a.name));
+    if (a.values.empty()) throw InputError(fmt::format("surrogate table: axis '{}' has no points", a.name));
+    for (std::size_t i = 0; i < a.values.size(); ++i) {
+      if (!std::isfinite(a.values[i])) {
+        throw InputError(fmt::format("surrogate table: axis '{}' point {} is not finite", a.name, i));
+      }
+      if (i > 0 && !(a.values[i] > a.values[i - 1])) {
+        throw InputError(fmt::format("surrogate table: axis '{}' is not strictly increasing at point {} ({:g} after {:g})",
+                                     a.name, i, a.values[i], a.values[i - 1]));
+      }
+    }
+  }
+  for (const char* required : {table_axis::force, table_axis::speed}) {
+    if (!names.count(required)) throw InputError(fmt::format("surrogate table: no '{}' axis", required));
+  }
+  strides_.assign(axes_.size(), 1);
+  for (std::size_t a = axes_.size() - 1; a > 0; --a) strides_[a - 1] = strides_[a] * axes_[a].size();
+  const std::size_t n = strides_[0] * axes_[0].size();
+  depth_.assign(n, nan_value);
+  depth_std_.assign(n, nan_value);
+  horizontal_.assign(n, nan_value);
+  horizontal_std_.assign(n, nan_value);
+  cases_.assign(n, TableCase{});
+}
+
+std::optional<std::size_t> SurrogateTable::axis_index(const std::string& name) const {
+  for (std::size_t i = 0; i < axes_.size(); ++i) {
+    if (axes_[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+const TableAxis& SurrogateTable::axis(const std::string& name) const {
+  const auto i = axis_index(name);
+  if (!i) {
+    std::vector<std::string> have;
+    for (const auto& a : axes_) have.push_back(a.name);
+    throw InputError(fmt::format("{}: the table has no axis '{}' (it has: {})",
+                                 source_name.empty() ? "surrogate table" : source_name, name, join(have, ", ")));
+  }
+  return axes_[*i];
+}
+
+std::size_t SurrogateTable::flat_index(const std::vector<std::size_t>& g) const {
+  if (g.size() != axes_.size()) throw std::logic_error("surrogate table: grid index of the wrong rank");
+  std::size_t flat = 0;
+  for (std::size_t a = 0; a < g.size(); ++a) {
+    if (g[a] >= axes_[a].size()) throw std::logic_error("surrogate table: grid index out of range");
+    flat += g[a] * strides_[a];
+  }
+  return flat;
+}
+
+std::vector<std::size_t> SurrogateTable::grid_index(std::size_t flat) const {
+  check_flat(flat);
+  std::vector<std::size_t> g(axes_.size());
+  for (std::size_t a = 0; a < axes_.size(); ++a) {
+    g[a] = flat / strides_[a];
+    flat %= strides_[a];
+  }
+  return g;
+}
+
+void SurrogateTable::check_flat(std::size_t flat) const {
+  if (flat >= cases_.size()) throw std::logic_error("surrogate table: case index out of range");
+}
+
+void SurrogateTable::set_case(std::size_t flat, const CaseValues& v, TableCase info) {
+  check_flat(flat);
+  info.status = CaseStatus::done;
+  depth_[flat] = v.cut_depth_m;
+  depth_std_[flat] = v.cut_depth_std_m;
+  horizontal_[flat] = v.horizontal_force_N_per_m;
+  horizontal_std_[flat] = v.horizontal_force_std_N_per_m;
+  cases_[flat] = std::move(info);
+}
+
+void SurrogateTable::set_failed(std::size_t flat, TableCase info) {
+  check_flat(flat);
+  info.status = CaseStatus::failed;
+  depth_[flat] = depth_std_[flat] = horizontal_[flat] = horizontal_std_[flat] = nan_value;
+  cases_[flat] = std::move(info);
+}
+
+CaseValues SurrogateTable::values(std::size_t flat) const {
+  check_flat(flat);
+  return {depth_[flat], depth_std_[flat], horizontal_[flat], horizontal_std_[flat]};
+}
+
+std::size_t SurrogateTable::cases_failed() const {
+  std::size_t n = 0;
+  for (const auto& c : cases_) n += c.status == CaseStatus::failed;
+  return n;
+}
+
+std::size_t SurrogateTable::cases_missing() const {
+  std::size_t n = 0;
+  for (const auto& c : cases_) n += c.status != CaseStatus::done;
+  return n;
+}
+
+std::string SurrogateTable::describe_point(std::size_t flat) const {
+  const auto g = grid_index(flat);
+  std::vector<std::string> parts;
+  for (std::size_t a = 0; a < axes_.size(); ++a) parts.push_back(fmt::format("{}={:g}", axes_[a].name, axes_[a].values[g[a]]));
+  return join(parts, ", ");
+}
+
+// ---- writing ---------------------------------------------------------------------------------
+
+void SurrogateTable::write(const fs::path& file) const {
+  if (axes_.empty()) throw std::logic_error("surrogate table: writing a table without axes");
+  h5::Writer w(file);
+  std::vector<std::string> names;
+  std::vector<std::size_t> shape;
+  for (const auto& a : axes_) {
+    w.write("/axes/" + a.name, a.values);
+    names.push_back(a.name);
+    shape.push_back(a.size());
+  }
+  // HDF5 lists a group's members alphabetically; the axis order (the fields' dimension order) is
+  // kept explicitly.
+  w.attribute("/axes", "order", join(names, ","));
+  w.write(depth_path, depth_, shape);
+  w.write(depth_std_path, depth_std_, shape);
+  w.write(horizontal_path, horizontal_, shape);
+  w.write(horizontal_std_path, horizontal_std_, shape);
+  for (const char* p : {depth_path, depth_std_path, horizontal_path, horizontal_std_path}) {
+    w.attribute(p, "dimensions", join(names, ","));
+  }
+
+  const std::size_t n = cases_.size();
+  std::vector<std::string> status(n), reason(n);
+  std::vector<double> wall(n);
+  std::vector<std::int64_t> tensile(n), shear(n), grid;
+  std::size_t n_seeds = 0;
+  for (const auto& c : cases_) n_seeds = std::max(n_seeds, c.seeds.size());
+  std::vector<std::int64_t> seeds(n * n_seeds, -1);  // -1: no seed in that slot
+  grid.reserve(n * axes_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    status[i] = to_string(cases_[i].status);
+    reason[i] = cases_[i].failure_reason;
+    wall[i] = cases_[i].wall_seconds;
+    tensile[i] = cases_[i].tensile_cracks;
+    shear[i] = cases_[i].shear_cracks;
+    for (std::size_t s = 0; s < cases_[i].seeds.size(); ++s) seeds[i * n_seeds + s] = static_cast<std::int64_t>(cases_[i].seeds[s]);
+    for (auto g : grid_index(i)) grid.push_back(static_cast<std::int64_t>(g));
+  }
+  w.write_strings("/cases/status", status);
+  w.write_strings("/cases/failure_reason", reason);
+  w.write("/cases/wall_seconds", wall);
+  w.write_int("/cases/tensile_cracks", tensile);
+  w.write_int("/cases/shear_cracks", shear);
+  w.write_int("/cases/seeds", seeds, {n, n_seeds});
+  w.write_int("/cases/grid_index", grid, {n, axes_.size()});
+
+  w.attribute("/", "kind", std::string(surrogate_table_kind));
+  w.attribute("/", "format_version", surrogate_table_format_version);
+  w.attribute("/", "recipe", recipe);
+  w.attribute("/", "recipe_hash", recipe_hash.empty() ? drillsim::recipe_hash(recipe) : recipe_hash);
+  w.attribute("/", "drillsim_version", drillsim_version.empty() ? version() : drillsim_version);
+  w.attribute("/", "git_revision", git_revision.empty() ? drillsim::git_revision() : git_revision);
+  w.attribute("/", "created_at", created_at.empty() ? utc_timestamp() : created_at);
+  w.attribute("/", "cases_failed", static_cast<std::int64_t>(cases_failed()));
+  w.attribute("/", "cases_missing", static_cast<std::int64_t>(cases_missing()));
+  w.commit();
+}
+
+// ---- reading ---------------------------------------------------------------------------------
+
+SurrogateTable SurrogateTable::read(const fs::path& file) {
+  const h5::Reader r(file);
+  const std::string name = file.string();
+  auto bad = [&](const std::string& what) { return InputError(fmt::format("{}: not a usable surrogate table: {}", name, what)); };
+  if (!r.has_attribute("/", "kind") || r.attribute_string("/", "kind") != surrogate_table_kind) {
+    throw bad("its 'kind' attribute is not 'surrogate_table'");
+  }
+  if (!r.exists("/axes")) throw bad("no /axes group");
+
+  std::vector<std::string> order;
+  if (r.has_attribute("/axes", "order")) {
+    order = split(r.attribute_string("/axes", "order"), ',');
+  } else {
+    // Older or hand-made files: the standard axes in the design's order, then any others.
+    for (const char* s : {table_axis::force, table_axis::speed, table_axis::bhp}) {
+      if (r.exists(std::string("/axes/") + s)) order.push_back(s);
+    }
+    for (const auto& a : r.list("/axes")) {
+      if (a != table_axis::force && a != table_axis::speed && a != table_axis::bhp) order.push_back(a);
+    }
+  }
+  std::vector<TableAxis> axes;
+  std::vector<std::size_t> shape;
+  for (const auto& a : order) {
+    if (!r.exists("/axes/" + a)) throw bad(fmt::format("the axis order names '{}' but /axes/{} is absent", a, a));
+    axes.push_back({a, r.read("/axes/" + a)});
+    shape.push_back(axes.back().size());
+  }
+  SurrogateTable t;
+  try {
+    t = SurrogateTable(std::move(axes));
+  } catch (const InputError& e) {
+    throw bad(e.what());
+  }
+  t.source_name = name;
+
+  auto field = [&](const char* path) {
+    std::vector<std::size_t> s;
+    std::vector<double> v = r.read(path, &s);
+    if (s != shape) {
+      std::string got, want;
+      for (auto x : s) got += (got.empty() ? "" : " x ") + std::to_string(x);
+      for (auto x : shape) want += (want.empty() ? "" : " x ") + std::to_string(x);
+      throw bad(fmt::format("{} has shape [{}], the axes make [{}]", path, got, want));
+    }
+    return v;
+  };
+  t.depth_ = field(depth_path);
+  t.depth_std_ = field(depth_std_path);
+  t.horizontal_ = field(horizontal_path);
+  t.horizontal_std_ = field(horizontal_std_path);
+
+  const std::size_t n = t.cases_.size();
+  if (r.exists("/cases/status")) {
+    const auto status = r.read_strings("/cases/status");
+    if (status.size() != n) throw bad(fmt::format("/cases/status has {} entries for {} grid points", status.size(), n));
+    const auto reason = r.exists("/cases/failure_reason") ? r.read_strings("/cases/failure_reason") : std::vector<std::string>(n);
+    const auto wall = r.exists("/cases/wall_seconds") ? r.read("/cases/wall_seconds") : std::vector<double>(n, 0.0);
+    const auto tensile = r.exists("/cases/tensile_cracks") ? r.read_int("/cases/tensile_cracks") : std::vector<std::int64_t>(n, 0);
+    const auto shear = r.exists("/cases/shear_cracks") ? r.read_int("/cases/shear_cracks") : std::vector<std::int64_t>(n, 0);
+    std::vector<std::size_t> seed_shape;
+    const auto seeds = r.exists("/cases/seeds") ? r.read_int("/cases/seeds", &seed_shape) : std::vector<std::int64_t>{};
+    const std::size_t n_seeds = seed_shape.size() == 2 ? seed_shape[1] : 0;
+    if (reason.size() != n || wall.size() != n || tensile.size() != n || shear.size() != n ||
+        (n_seeds > 0 && seed_shape[0] != n)) {
+      throw bad("the /cases datasets do not all have one entry per grid point");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto st = case_status_from(status[i]);
+      if (!st) throw bad(fmt::format("/cases/status[{}] is '{}' (expected done, failed or pending)", i, status[i]));
+      TableCase& c = t.cases_[i];
+      c.status = *st;
+      c.failure_reason = reason[i];
+      c.wall_seconds = wall[i];
+      c.tensile_cracks = tensile[i];
+      c.shear_cracks = shear[i];
+      for (std::size_t s = 0; s < n_seeds; ++s) {
+        const auto v = seeds[i * n_seeds + s];
+        if (v >= 0) c.seeds.push_back(static_cast<std::uint64_t>(v));
+      }
+    }
+  } else {
+    // No case records: a point is done when its values are finite.
+    for (std::size_t i = 0; i < n; ++i) {
+      t.cases_[i].status = std::isfinite(t.depth_[i]) && std::isfinite(t.horizontal_[i]) ? CaseStatus::done : CaseStatus::failed;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (t.cases_[i].status == CaseStatus::done && !(std::isfinite(t.depth_[i]) && std::isfinite(t.horizontal_[i]))) {
+      throw bad(fmt::format("case {} ({}) is marked done but its values are not finite", i, t.describe_point(i)));
+    }
+    if (t.cases_[i].status != CaseStatus::done) {
+      t.depth_[i] = t.depth_std_[i] = t.horizontal_[i] = t.horizontal_std_[i] = nan_value;
+    }
+  }
+  auto attr = [&](const char* a) { return r.has_attribute("/", a) ? r.attribute_string("/", a) : std::string(); };
+  t.recipe = attr("recipe");
+  t.recipe_hash = attr("recipe_hash");
+  t.drillsim_version = attr("drillsim_version");
+  t.git_revision = attr("git_revision");
+  t.created_at = attr("created_at");
+  return t;
+}
+
+}  // namespace drillsim
