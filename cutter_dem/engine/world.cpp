@@ -1,0 +1,200 @@
+#include "cutter_dem/engine/world.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "cutter_dem/engine/contact_law.hpp"
+
+namespace drillsim::dem {
+
+World::World(WorldSettings settings) : settings_(settings) {}
+
+ParticleId World::add_particle(double x, double y, double radius, double density) {
+  const ParticleId id = next_id_++;
+  p_.add(id, x, y, radius, density);
+  index_of_id_.push_back(static_cast<std::int64_t>(p_.size() - 1));
+  rebuild_requested_ = true;
+  return id;
+}
+
+std::size_t World::add_wall(const Wall& w) {
+  walls_.push_back(w);
+  rebuild_requested_ = true;
+  return walls_.size() - 1;
+}
+
+std::size_t World::add_body(const RigidBody& b) {
+  bodies_.push_back(b);
+  return bodies_.size() - 1;
+}
+
+void World::add_bond(ParticleId a, ParticleId b, const BondProperties& props) {
+  if (index_of(a) < 0 || index_of(b) < 0) throw SimulationError("add_bond: particle was removed");
+  bid_a_.push_back(a);
+  bid_b_.push_back(b);
+  bi_.push_back(static_cast<std::uint32_t>(index_of(a)));
+  bj_.push_back(static_cast<std::uint32_t>(index_of(b)));
+  bprops_.push_back(props);
+  bforces_.push_back({});
+  balive_.push_back(1);
+  rebuild_requested_ = true;
+}
+
+void World::remove_particle(ParticleId id) {
+  pending_removal_.push_back(id);
+  rebuild_requested_ = true;
+}
+
+std::int64_t World::index_of(ParticleId id) const {
+  return id < index_of_id_.size() ? index_of_id_[id] : -1;
+}
+
+void World::prepare() {
+  if (!prepared_ || needs_rebuild()) rebuild();
+  prepared_ = true;
+}
+
+void World::step() {
+  using clock = std::chrono::steady_clock;
+  auto t0 = clock::now();
+  auto lap = [&](int stage) {
+    const auto t1 = clock::now();
+    times_.seconds[stage] += std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+  };
+  if (!prepared_ || needs_rebuild()) rebuild();
+  prepared_ = true;
+  if (!initial_energy_set_) {
+    energy_.initial_stored = energy().stored();
+    initial_energy_set_ = true;
+  }
+  lap(0);
+#ifdef _OPENMP
+  const bool parallel = omp_get_max_threads() > 1;
+#else
+  const bool parallel = false;
+#endif
+  stage_contacts(parallel);
+  lap(1);
+  stage_bonds(parallel);
+  lap(2);
+  if (parallel) stage_gather(true);
+  lap(4);
+  stage_wall_contacts();
+  lap(3);
+  stage_integrate();
+  lap(5);
+  stage_walls();
+  time_ += dt_;
+  ++steps_;
+  lap(6);
+}
+
+std::size_t World::bond_count() const {
+  std::size_t n = 0;
+  for (auto a : balive_) n += a;
+  return n;
+}
+
+std::vector<World::BondView> World::bonds() const {
+  std::vector<BondView> out;
+  for (std::size_t b = 0; b < balive_.size(); ++b)
+    if (balive_[b]) out.push_back({bid_a_[b], bid_b_[b], bforces_[b], bprops_[b]});
+  return out;
+}
+
+std::size_t World::contact_count() const {
+  std::size_t n = 0;
+  for (std::size_t q = 0; q < pi_.size(); ++q) {
+    const auto i = pi_[q], j = pj_[q];
+    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
+    n += (dx * dx + dy * dy < rs * rs);
+  }
+  return n;
+}
+
+std::vector<int> World::coordination() const {
+  std::vector<int> c(p_.size(), 0);
+  for (std::size_t q = 0; q < pi_.size(); ++q) {
+    const auto i = pi_[q], j = pj_[q];
+    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
+    if (dx * dx + dy * dy < rs * rs) { ++c[i]; ++c[j]; }
+  }
+  for (std::size_t b = 0; b < balive_.size(); ++b) {
+    if (!balive_[b]) continue;
+    // A bonded pair counts once: only when it is not also touching.
+    const auto i = bi_[b], j = bj_[b];
+    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
+    if (dx * dx + dy * dy >= rs * rs) { ++c[i]; ++c[j]; }
+  }
+  return c;
+}
+
+EnergyAccount World::energy() const {
+  EnergyAccount e = energy_;
+  e.kinetic = e.contact_strain = e.bond_strain = 0.0;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const double inertia = 1.0 / p_.inv_inertia[k];
+    e.kinetic += 0.5 * p_.mass[k] * (p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k]) +
+                 0.5 * inertia * p_.omega[k] * p_.omega[k];
+  }
+  for (std::size_t q = 0; q < pi_.size(); ++q) {
+    const auto i = pi_[q], j = pj_[q];
+    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
+    const double overlap = rs - std::sqrt(dx * dx + dy * dy);
+    const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(p_.radius[i], p_.radius[j]) / rs;
+    e.contact_strain += contact_strain_energy(overlap, pshear_[q], kn, kn / contact_.stiffness_ratio);
+  }
+  for (std::size_t c = 0; c < wc_p_.size(); ++c) {
+    const Wall& w = walls_[wc_wall_[c]];
+    const auto k = wc_p_[c];
+    const double abx = w.bx - w.ax, aby = w.by - w.ay, len2 = abx * abx + aby * aby;
+    double s = len2 > 0 ? ((p_.x[k] - w.ax) * abx + (p_.y[k] - w.ay) * aby) / len2 : 0.0;
+    s = std::clamp(s, 0.0, 1.0);
+    const double dx = w.ax + s * abx - p_.x[k], dy = w.ay + s * aby - p_.y[k];
+    const double overlap = p_.radius[k] - std::sqrt(dx * dx + dy * dy);
+    const double kn = w.model.kn + w.model.modulus;
+    e.contact_strain += contact_strain_energy(overlap, wc_shear_[c], kn, kn / w.model.stiffness_ratio);
+  }
+  for (std::size_t b = 0; b < balive_.size(); ++b)
+    if (balive_[b]) e.bond_strain += bond_strain_energy(bforces_[b], bprops_[b]);
+  return e;
+}
+
+std::size_t World::memory_bytes() const {
+  std::size_t n = 0;
+  auto add = [&](const auto& v) { n += v.capacity() * sizeof(v[0]); };
+  for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.theta, &p_.omega, &p_.fx, &p_.fy, &p_.torque, &p_.fext_x,
+                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &pfx_, &pfy_, &pfs_,
+                  &bfx_, &bfy_, &bti_, &btj_, &wc_shear_, &x0_, &y0_})
+    add(*v);
+  add(p_.id); add(index_of_id_); add(pi_); add(pj_); add(pkey_); add(csr_start_); add(csr_entry_);
+  add(bcsr_start_); add(bcsr_entry_); add(bid_a_); add(bid_b_); add(bi_); add(bj_); add(bprops_); add(bforces_);
+  add(balive_); add(wc_wall_); add(wc_p_); add(wc_key_); add(broken_);
+  return n;
+}
+
+std::uint64_t World::state_hash() const {
+  std::string bytes;
+  for (ParticleId id = 0; id < index_of_id_.size(); ++id) {
+    const auto k = index_of_id_[id];
+    if (k < 0) continue;
+    for (double v : {p_.x[k], p_.y[k], p_.vx[k], p_.vy[k], p_.theta[k], p_.omega[k]}) {
+      char buf[sizeof(double)];
+      std::memcpy(buf, &v, sizeof v);
+      bytes.append(buf, sizeof buf);
+    }
+  }
+  for (std::size_t b = 0; b < balive_.size(); ++b) bytes.push_back(static_cast<char>(balive_[b]));
+  return fnv1a64(bytes);
+}
+
+}  // namespace drillsim::dem

@@ -1,0 +1,186 @@
+#pragma once
+// The DEM world: particles, their contacts and parallel bonds, walls and rigid bodies, advanced by
+// `step()`, a named sequence of timed stages (see cutter_dem/engine/README.md for the API):
+//
+//   neighbours     rebuild the cell grid and Verlet lists when something moved more than skin/2
+//                  (re-sorts particles into cell order, carries contact state over by pair key,
+//                  removes escaped/removed particles and broken bonds, recomputes Δt)
+//   contacts       linear contact with friction on every Verlet pair        (contact_law.hpp)
+//   bonds          parallel bonds, failure and the broken-bond record        (bond_law.hpp)
+//   wall_contacts  particle-wall contacts, wall and body force readback
+//   integrate      local damping + central-difference update; divergence check
+//   walls          move walls: velocity, servo, rigid bodies
+//
+// Determinism: pair forces are computed into per-pair arrays (in parallel) and gathered per
+// particle through a CSR adjacency in ascending pair order — the same order in which the
+// single-thread path scatters them — and every sum over particles or pairs is taken over fixed
+// chunks added in a fixed order. Results are identical bit for bit for any number of threads.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cutter_dem/engine/bond_law.hpp"
+#include "cutter_dem/engine/broken_bond.hpp"
+#include "cutter_dem/engine/cell_grid.hpp"
+#include "cutter_dem/engine/energy_account.hpp"
+#include "cutter_dem/engine/pair_key.hpp"
+#include "cutter_dem/engine/particles.hpp"
+#include "cutter_dem/engine/walls.hpp"
+
+namespace drillsim::dem {
+
+struct WorldSettings {
+  double gravity_x = 0.0, gravity_y = 0.0;  // m/s²
+  double local_damping = 0.0;               // α of local damping (PFC default 0.7 for quasi-static)
+  double skin = 0.0;                        // Verlet skin, m; 0: 0.25 × the smallest radius
+  double fixed_timestep = 0.0;              // s; 0: automatic, Δt = safety × critical
+  double timestep_safety = 0.8;             // Δt = safety · min sqrt(m/k)
+  bool track_energy = false;                // accumulate the dissipation terms (costs ~10%)
+  // Particles leaving this box are removed (counted and reported). Empty box (min >= max): none.
+  double domain_min_x = 0, domain_min_y = 0, domain_max_x = 0, domain_max_y = 0;
+  // A step moving any particle by more than this fraction of the smallest radius is divergence.
+  double divergence_fraction = 0.5;
+};
+
+/// Wall-clock time spent in each stage of `step()`.
+struct StageTimes {
+  static constexpr int count = 7;
+  static constexpr std::array<const char*, count> names = {"neighbours", "contacts", "bonds", "wall_contacts",
+                                                           "gather", "integrate", "walls"};
+  std::array<double, count> seconds{};
+};
+
+class World {
+ public:
+  explicit World(WorldSettings settings = {});
+
+  // ---- building ---------------------------------------------------------------------------
+  void set_contact_model(const ContactModel& m) { contact_ = m; }
+  const ContactModel& contact_model() const { return contact_; }
+  /// Adds a disk (density kg/m³, unit thickness); returns its id (ids are never reused).
+  ParticleId add_particle(double x, double y, double radius, double density);
+  std::size_t add_wall(const Wall& w);
+  std::size_t add_body(const RigidBody& b);
+  /// Bonds two particles (by id) with the given properties.
+  void add_bond(ParticleId a, ParticleId b, const BondProperties& p);
+  /// Marks a particle for removal at the next rebuild (which is forced).
+  void remove_particle(ParticleId id);
+  /// Forces a neighbour-list rebuild before the next step (after radii or positions were changed).
+  void request_rebuild() { rebuild_requested_ = true; }
+  WorldSettings& settings() { return settings_; }
+
+  // ---- running ----------------------------------------------------------------------------
+  void step();
+  void run(long steps) { for (long s = 0; s < steps; ++s) step(); }
+
+  // ---- state ------------------------------------------------------------------------------
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  std::vector<Wall>& walls() { return walls_; }
+  std::vector<RigidBody>& bodies() { return bodies_; }
+  /// Storage index of a particle id (valid until the next rebuild); -1 when removed.
+  std::int64_t index_of(ParticleId id) const;
+  double time() const { return time_; }
+  long step_count() const { return steps_; }
+  /// The timestep of the next step, s (valid after the first step or `prepare()`).
+  double timestep() const { return dt_; }
+  /// min over particles of sqrt(m/k_t), sqrt(I/k_r) (no safety factor), s.
+  double critical_timestep() const { return dt_critical_; }
+  /// Builds neighbour lists and the timestep now (done by the first step otherwise).
+  void prepare();
+
+  std::size_t bond_count() const;  // intact bonds
+  struct BondView { ParticleId a, b; BondForces forces; BondProperties props; };
+  std::vector<BondView> bonds() const;
+  const std::vector<BrokenBond>& broken_bonds() const { return broken_; }
+  std::size_t contact_count() const;                  // particle pairs that overlap now
+  std::vector<int> coordination() const;               // contacts + intact bonds per particle (storage order)
+  std::size_t removed_count() const { return removed_total_; }
+  const std::vector<ParticleId>& removed_ids() const { return removed_ids_; }
+  long rebuild_count() const { return rebuilds_; }
+  std::size_t verlet_pair_count() const { return pi_.size(); }
+  /// Keys of the pairs in the Verlet list (every pair closer than R_A + R_B + skin at the last rebuild).
+  const std::vector<PairKey>& verlet_pair_keys() const { return pkey_; }
+  double skin() const { return skin_; }
+
+  EnergyAccount energy() const;
+  const StageTimes& stage_times() const { return times_; }
+  /// Bytes held by the world's arrays (capacity), for the memory-per-particle figure.
+  std::size_t memory_bytes() const;
+  /// A hash of positions, velocities and rotations in id order (bitwise; for determinism tests).
+  std::uint64_t state_hash() const;
+
+ private:
+  void rebuild();
+  void remove_pending_particles();
+  void sort_into_cells();
+  void build_pairs();
+  void carry_over_contact_state(const std::vector<PairKey>& old_keys, const std::vector<double>& old_shear);
+  void build_wall_candidates();
+  void build_csr();
+  void compute_timestep();
+  bool needs_rebuild() const;
+
+  void stage_contacts(bool parallel);
+  void stage_bonds(bool parallel);
+  void stage_wall_contacts();
+  void stage_gather(bool parallel);
+  void stage_integrate();
+  void stage_walls();
+  void record_broken_bonds();
+
+  WorldSettings settings_;
+  ContactModel contact_;
+  Particles p_;
+  std::vector<Wall> walls_;
+  std::vector<RigidBody> bodies_;
+  ParticleId next_id_ = 0;
+  std::vector<std::int64_t> index_of_id_;
+
+  // Verlet pairs (storage indices, i < j), their keys and contact state, per-pair results.
+  std::vector<std::uint32_t> pi_, pj_;
+  std::vector<PairKey> pkey_;
+  std::vector<double> pshear_;
+  std::vector<double> pfx_, pfy_, pfs_;  // force on i (x, y) and shear force (for torques)
+  // CSR: for particle k, entries [start[k], start[k+1]) = 2·pair + side (side 1: k is j)
+  std::vector<std::uint32_t> csr_start_, csr_entry_, bcsr_start_, bcsr_entry_;
+
+  // Bonds (persistent; broken ones are dropped at the next rebuild).
+  std::vector<ParticleId> bid_a_, bid_b_;
+  std::vector<std::uint32_t> bi_, bj_;
+  std::vector<BondProperties> bprops_;
+  std::vector<BondForces> bforces_;
+  std::vector<std::uint8_t> balive_;
+  std::vector<double> bfx_, bfy_, bti_, btj_;
+
+  // Wall candidates (wall, storage index) with their shear state.
+  std::vector<std::uint32_t> wc_wall_, wc_p_;
+  std::vector<PairKey> wc_key_;
+  std::vector<double> wc_shear_;
+
+  // Rebuild bookkeeping.
+  CellGrid grid_;
+  std::vector<double> x0_, y0_;
+  std::vector<double> wall_ax0_, wall_ay0_;
+  double skin_ = 0.0, max_disp2_ = 0.0, r_min_ = 0.0, r_max_ = 0.0;
+  bool rebuild_requested_ = true;
+  std::vector<ParticleId> pending_removal_;
+  std::vector<ParticleId> removed_ids_;
+  std::size_t removed_total_ = 0;
+  long rebuilds_ = 0;
+
+  double time_ = 0.0, dt_ = 0.0, dt_critical_ = 0.0;
+  long steps_ = 0;
+  bool prepared_ = false;
+
+  std::vector<BrokenBond> broken_;
+  mutable EnergyAccount energy_;  // accumulated terms; stored terms filled by energy()
+  bool initial_energy_set_ = false;
+  StageTimes times_;
+  // chunk partial sums (fixed chunking → thread-count independent)
+  std::vector<double> chunk_a_, chunk_b_, chunk_c_, chunk_d_;
+  std::vector<int> chunk_n_;
+};
+
+}  // namespace drillsim::dem

@@ -1,0 +1,297 @@
+// The neighbour stage: cell grid + Verlet list with a skin (O(N)), re-sorting particles into cell
+// order, carrying contact state over by pair key, removing particles and broken bonds, and the
+// critical timestep. Runs only when something has moved more than allowed by the skin.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "cutter_dem/engine/world.hpp"
+
+namespace drillsim::dem {
+
+namespace {
+/// Sorted (key, state) pairs: the state to carry across a rebuild.
+using Carried = std::vector<std::pair<PairKey, double>>;
+
+double find_carried(const Carried& c, PairKey key) {
+  const auto it = std::lower_bound(c.begin(), c.end(), key, [](const auto& e, PairKey k) { return e.first < k; });
+  return (it != c.end() && it->first == key) ? it->second : 0.0;
+}
+
+double segment_distance2(const Wall& w, double px, double py) {
+  const double abx = w.bx - w.ax, aby = w.by - w.ay, len2 = abx * abx + aby * aby;
+  double s = len2 > 0 ? ((px - w.ax) * abx + (py - w.ay) * aby) / len2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  const double dx = w.ax + s * abx - px, dy = w.ay + s * aby - py;
+  return dx * dx + dy * dy;
+}
+}  // namespace
+
+bool World::needs_rebuild() const {
+  if (rebuild_requested_) return true;
+  const double d = std::sqrt(max_disp2_);
+  if (2.0 * d > skin_) return true;
+  double wd = 0.0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const double dx = walls_[w].ax - wall_ax0_[w], dy = walls_[w].ay - wall_ay0_[w];
+    wd = std::max(wd, std::sqrt(dx * dx + dy * dy));
+  }
+  return d + wd > skin_;
+}
+
+void World::rebuild() {
+  // State to carry over, keyed by ids (storage indices are about to change).
+  Carried contacts, wall_contacts;
+  for (std::size_t q = 0; q < pi_.size(); ++q)
+    if (pshear_[q] != 0.0) contacts.emplace_back(pkey_[q], pshear_[q]);
+  for (std::size_t c = 0; c < wc_p_.size(); ++c)
+    if (wc_shear_[c] != 0.0) wall_contacts.emplace_back(wc_key_[c], wc_shear_[c]);
+  std::sort(contacts.begin(), contacts.end());
+  std::sort(wall_contacts.begin(), wall_contacts.end());
+
+  remove_pending_particles();
+  if (p_.size() == 0) {
+    pi_.clear(); pj_.clear(); pkey_.clear(); pshear_.clear(); wc_p_.clear(); wc_wall_.clear(); wc_key_.clear();
+    wc_shear_.clear(); build_csr(); dt_critical_ = std::numeric_limits<double>::infinity();
+    if (settings_.fixed_timestep > 0) dt_ = settings_.fixed_timestep;
+    rebuild_requested_ = false;
+    return;
+  }
+  r_min_ = *std::min_element(p_.radius.begin(), p_.radius.end());
+  r_max_ = *std::max_element(p_.radius.begin(), p_.radius.end());
+  skin_ = settings_.skin > 0.0 ? settings_.skin : 0.25 * r_min_;
+
+  sort_into_cells();
+  build_pairs();
+  pshear_.resize(pi_.size());
+  for (std::size_t q = 0; q < pi_.size(); ++q) pshear_[q] = contacts.empty() ? 0.0 : find_carried(contacts, pkey_[q]);
+
+  build_wall_candidates();
+  wc_shear_.resize(wc_p_.size());
+  for (std::size_t c = 0; c < wc_p_.size(); ++c)
+    wc_shear_[c] = wall_contacts.empty() ? 0.0 : find_carried(wall_contacts, wc_key_[c]);
+
+  build_csr();
+  compute_timestep();
+
+  x0_ = p_.x;
+  y0_ = p_.y;
+  wall_ax0_.resize(walls_.size());
+  wall_ay0_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    wall_ax0_[w] = walls_[w].ax;
+    wall_ay0_[w] = walls_[w].ay;
+  }
+  max_disp2_ = 0.0;
+  rebuild_requested_ = false;
+  ++rebuilds_;
+}
+
+void World::remove_pending_particles() {
+  // Broken bonds leave for good.
+  std::size_t kept = 0;
+  for (std::size_t b = 0; b < balive_.size(); ++b) {
+    if (!balive_[b]) continue;
+    bid_a_[kept] = bid_a_[b]; bid_b_[kept] = bid_b_[b]; bprops_[kept] = bprops_[b];
+    bforces_[kept] = bforces_[b]; balive_[kept] = 1; ++kept;
+  }
+  bid_a_.resize(kept); bid_b_.resize(kept); bprops_.resize(kept); bforces_.resize(kept); balive_.resize(kept);
+
+  std::vector<std::uint8_t> remove(p_.size(), 0);
+  bool any = false;
+  for (ParticleId id : pending_removal_) {
+    const auto k = index_of(id);
+    if (k >= 0) { remove[k] = 1; any = true; }
+  }
+  pending_removal_.clear();
+  const WorldSettings& s = settings_;
+  if (s.domain_max_x > s.domain_min_x && s.domain_max_y > s.domain_min_y)
+    for (std::size_t k = 0; k < p_.size(); ++k)
+      if (!(p_.x[k] >= s.domain_min_x && p_.x[k] <= s.domain_max_x && p_.y[k] >= s.domain_min_y &&
+            p_.y[k] <= s.domain_max_y)) {
+        remove[k] = 1; any = true;
+      }
+  if (!any) return;
+  std::vector<std::uint32_t> order;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    if (!remove[k]) { order.push_back(static_cast<std::uint32_t>(k)); continue; }
+    removed_ids_.push_back(p_.id[k]);
+    ++removed_total_;
+    energy_.removed += 0.5 * p_.mass[k] * (p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k]) +
+                       0.5 / p_.inv_inertia[k] * p_.omega[k] * p_.omega[k];
+    index_of_id_[p_.id[k]] = -1;
+  }
+  // Bonds to removed particles go too (their strain energy leaves with them).
+  kept = 0;
+  for (std::size_t b = 0; b < balive_.size(); ++b) {
+    if (index_of(bid_a_[b]) < 0 || index_of(bid_b_[b]) < 0) {
+      energy_.removed += bond_strain_energy(bforces_[b], bprops_[b]);
+      continue;
+    }
+    bid_a_[kept] = bid_a_[b]; bid_b_[kept] = bid_b_[b]; bprops_[kept] = bprops_[b];
+    bforces_[kept] = bforces_[b]; balive_[kept] = 1; ++kept;
+  }
+  bid_a_.resize(kept); bid_b_.resize(kept); bprops_.resize(kept); bforces_.resize(kept); balive_.resize(kept);
+  p_.permute(order);
+  for (std::size_t k = 0; k < p_.size(); ++k) index_of_id_[p_.id[k]] = static_cast<std::int64_t>(k);
+}
+
+void World::sort_into_cells() {
+  const std::size_t n = p_.size();
+  double xmin = p_.x[0], xmax = p_.x[0], ymin = p_.y[0], ymax = p_.y[0];
+  for (std::size_t k = 1; k < n; ++k) {
+    xmin = std::min(xmin, p_.x[k]); xmax = std::max(xmax, p_.x[k]);
+    ymin = std::min(ymin, p_.y[k]); ymax = std::max(ymax, p_.y[k]);
+  }
+  if (!std::isfinite(xmin + xmax + ymin + ymax))
+    throw SimulationError(fmt::format("step {}, t = {:.6g} s: particle positions are not finite (diverged); "
+                                      "likely cause: a timestep too large for the stiffness",
+                                      steps_, time_));
+  CellGrid& g = grid_;
+  g.h = 2.0 * r_max_ + skin_;
+  // A few particles far away must not make the grid huge: keep at most ~4 cells per particle.
+  const double area = (xmax - xmin + g.h) * (ymax - ymin + g.h);
+  g.h = std::max(g.h, std::sqrt(area / (4.0 * static_cast<double>(n) + 16.0)));
+  g.x0 = xmin; g.y0 = ymin;
+  g.nx = static_cast<long>((xmax - xmin) / g.h) + 1;
+  g.ny = static_cast<long>((ymax - ymin) / g.h) + 1;
+  const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
+  std::vector<std::uint32_t> cell(n);
+  g.start.assign(ncell + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    cell[k] = static_cast<std::uint32_t>(g.cell_y(p_.y[k]) * g.nx + g.cell_x(p_.x[k]));
+    ++g.start[cell[k] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) g.start[c + 1] += g.start[c];
+  std::vector<std::uint32_t> order(n), fill(g.start.begin(), g.start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) order[fill[cell[k]]++] = static_cast<std::uint32_t>(k);  // stable
+  p_.permute(order);
+  for (std::size_t k = 0; k < n; ++k) index_of_id_[p_.id[k]] = static_cast<std::int64_t>(k);
+  for (std::size_t b = 0; b < bid_a_.size(); ++b) {
+    bi_.resize(bid_a_.size()); bj_.resize(bid_a_.size());
+    bi_[b] = static_cast<std::uint32_t>(index_of_id_[bid_a_[b]]);
+    bj_[b] = static_cast<std::uint32_t>(index_of_id_[bid_b_[b]]);
+  }
+  bi_.resize(bid_a_.size()); bj_.resize(bid_a_.size());
+}
+
+void World::build_pairs() {
+  const CellGrid& g = grid_;
+  const std::size_t n = p_.size();
+  pi_.clear(); pj_.clear();
+  pi_.reserve(3 * n); pj_.reserve(3 * n);
+  const double skin = skin_;
+  auto scan = [&](std::uint32_t i, long cx, long cy, std::uint32_t from) {
+    if (cx < 0 || cx >= g.nx || cy >= g.ny) return;
+    const auto c = static_cast<std::size_t>(cy * g.nx + cx);
+    const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i] + skin;
+    for (std::uint32_t j = std::max(from, g.start[c]); j < g.start[c + 1]; ++j) {
+      const double dx = p_.x[j] - xi, dy = p_.y[j] - yi, cut = ri + p_.radius[j];
+      if (dx * dx + dy * dy < cut * cut) { pi_.push_back(i); pj_.push_back(j); }
+    }
+  };
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const long cx = g.cell_x(p_.x[i]), cy = g.cell_y(p_.y[i]);
+    scan(i, cx, cy, i + 1);          // own cell, later slots only
+    scan(i, cx + 1, cy, 0);          // the four "forward" neighbour cells hold only later slots
+    scan(i, cx - 1, cy + 1, 0);
+    scan(i, cx, cy + 1, 0);
+    scan(i, cx + 1, cy + 1, 0);
+  }
+  pkey_.resize(pi_.size());
+  for (std::size_t q = 0; q < pi_.size(); ++q) pkey_[q] = pair_key(p_.id[pi_[q]], p_.id[pj_[q]]);
+}
+
+void World::build_wall_candidates() {
+  wc_wall_.clear(); wc_p_.clear(); wc_key_.clear();
+  for (std::uint32_t w = 0; w < walls_.size(); ++w)
+    for (std::uint32_t k = 0; k < p_.size(); ++k) {
+      const double cut = p_.radius[k] + skin_;
+      if (segment_distance2(walls_[w], p_.x[k], p_.y[k]) < cut * cut) {
+        wc_wall_.push_back(w); wc_p_.push_back(k); wc_key_.push_back(wall_key(w, p_.id[k]));
+      }
+    }
+}
+
+void World::build_csr() {
+  const std::size_t n = p_.size();
+  auto build = [n](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
+                   std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& entry) {
+    start.assign(n + 1, 0);
+    for (std::size_t q = 0; q < a.size(); ++q) { ++start[a[q] + 1]; ++start[b[q] + 1]; }
+    for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+    entry.resize(2 * a.size());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t q = 0; q < a.size(); ++q) {  // ascending pair order per particle
+      entry[fill[a[q]]++] = static_cast<std::uint32_t>(2 * q);
+      entry[fill[b[q]]++] = static_cast<std::uint32_t>(2 * q + 1);
+    }
+  };
+  build(pi_, pj_, csr_start_, csr_entry_);
+  build(bi_, bj_, bcsr_start_, bcsr_entry_);
+  pfx_.resize(pi_.size()); pfy_.resize(pi_.size()); pfs_.resize(pi_.size());
+  bfx_.resize(bi_.size()); bfy_.resize(bi_.size()); bti_.resize(bi_.size()); btj_.resize(bi_.size());
+}
+
+void World::compute_timestep() {
+  // Every Verlet pair counts as a contact (it may become one before the next rebuild), so the
+  // bound holds until then: k_t = Σ(k_n + k_s), k_r = Σ k_s R² over contacts and walls, plus
+  // Σ(k̄_nA + k̄_sA) and Σ(k̄_nI + k̄_sA R²) over bonds.
+  const std::size_t n = p_.size();
+  std::vector<double> kt(n, 0.0), kr(n, 0.0);
+  const double inv_ratio = 1.0 / contact_.stiffness_ratio;
+  for (std::size_t q = 0; q < pi_.size(); ++q) {
+    const auto i = pi_[q], j = pj_[q];
+    const double ri = p_.radius[i], rj = p_.radius[j];
+    const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(ri, rj) / (ri + rj), ks = kn * inv_ratio;
+    kt[i] += kn + ks; kt[j] += kn + ks;
+    kr[i] += ks * ri * ri; kr[j] += ks * rj * rj;
+  }
+  for (std::size_t b = 0; b < bi_.size(); ++b) {
+    const auto i = bi_[b], j = bj_[b];
+    const BondProperties& bp = bprops_[b];
+    kt[i] += bp.kn_area + bp.ks_area; kt[j] += bp.kn_area + bp.ks_area;
+    kr[i] += bp.kn_inertia + bp.ks_area * p_.radius[i] * p_.radius[i];
+    kr[j] += bp.kn_inertia + bp.ks_area * p_.radius[j] * p_.radius[j];
+  }
+  for (std::size_t c = 0; c < wc_p_.size(); ++c) {
+    const Wall& w = walls_[wc_wall_[c]];
+    const auto k = wc_p_[c];
+    const double kn = w.model.kn + w.model.modulus, ks = kn / w.model.stiffness_ratio;
+    kt[k] += kn + ks;
+    kr[k] += ks * p_.radius[k] * p_.radius[k];
+  }
+  // A particle with no neighbour yet counts as having one contact of the particle model, so
+  // that a free particle cannot make the timestep infinite.
+  for (std::size_t k = 0; k < n; ++k) {
+    if (kt[k] > 0) continue;
+    const double kn = contact_.kn + contact_.modulus;
+    kt[k] = kn * (1.0 + inv_ratio);
+    kr[k] = kn * inv_ratio * p_.radius[k] * p_.radius[k];
+  }
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (kt[k] > 0) dt = std::min(dt, std::sqrt(p_.mass[k] / kt[k]));
+    if (kr[k] > 0) dt = std::min(dt, std::sqrt(1.0 / (p_.inv_inertia[k] * kr[k])));
+  }
+  dt_critical_ = dt;
+  if (settings_.fixed_timestep > 0.0) {
+    dt_ = settings_.fixed_timestep;
+    if (dt_ > dt_critical_)
+      throw SimulationError(fmt::format(
+          "step {}, t = {:.6g} s: the timestep {:.6g} s is above the critical timestep {:.6g} s "
+          "(min over particles of sqrt(m/k), contacts, walls and bonds included){}; lower the timestep "
+          "or leave it automatic (safety x critical)",
+          steps_, time_, dt_, dt_critical_, steps_ == 0 ? " and is refused" : " after contacts changed"));
+  } else {
+    if (!std::isfinite(dt))
+      throw SimulationError(fmt::format("step {}: no contact, wall or bond sets a timestep; give a fixed timestep",
+                                        steps_));
+    dt_ = settings_.timestep_safety * dt;
+  }
+}
+
+}  // namespace drillsim::dem
