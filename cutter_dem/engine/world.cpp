@@ -77,16 +77,11 @@ void World::step() {
     initial_energy_set_ = true;
   }
   lap(0);
-#ifdef _OPENMP
-  const bool parallel = omp_get_max_threads() > 1;
-#else
-  const bool parallel = false;
-#endif
-  stage_contacts(parallel);
+  stage_contacts();
   lap(1);
-  stage_bonds(parallel);
+  stage_bonds();
   lap(2);
-  if (parallel) stage_gather(true);
+  stage_gather();
   lap(4);
   stage_wall_contacts();
   lap(3);
@@ -174,7 +169,7 @@ std::size_t World::memory_bytes() const {
   auto add = [&](const auto& v) { n += v.capacity() * sizeof(v[0]); };
   for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.theta, &p_.omega, &p_.fx, &p_.fy, &p_.torque, &p_.fext_x,
                   &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &pfx_, &pfy_, &pfs_,
-                  &bfx_, &bfy_, &bti_, &btj_, &wc_shear_, &x0_, &y0_})
+                  &bfx_, &bfy_, &bti_, &btj_, &wc_shear_})
     add(*v);
   add(p_.id); add(index_of_id_); add(pi_); add(pj_); add(pkey_); add(csr_start_); add(csr_entry_);
   add(bcsr_start_); add(bcsr_entry_); add(bid_a_); add(bid_b_); add(bi_); add(bj_); add(bprops_); add(bforces_);

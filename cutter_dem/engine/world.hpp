@@ -122,10 +122,13 @@ class World {
   void compute_timestep();
   bool needs_rebuild() const;
 
-  void stage_contacts(bool parallel);
-  void stage_bonds(bool parallel);
+  void partition_into_blocks();
+  void stage_contacts();
+  template <bool kTrack> void contacts_kernel();
+  template <bool kDamping, bool kTrack> void integrate_kernel();
+  void stage_bonds();
   void stage_wall_contacts();
-  void stage_gather(bool parallel);
+  void stage_gather();
   void stage_integrate();
   void stage_walls();
   void record_broken_bonds();
@@ -142,9 +145,16 @@ class World {
   std::vector<std::uint32_t> pi_, pj_;
   std::vector<PairKey> pkey_;
   std::vector<double> pshear_;
-  std::vector<double> pfx_, pfy_, pfs_;  // force on i (x, y) and shear force (for torques)
-  // CSR: for particle k, entries [start[k], start[k+1]) = 2·pair + side (side 1: k is j)
+  // Blocks of storage (see world_forces.cpp): particles [block_start_[b], block_start_[b+1]);
+  // pairs and bonds with both partners in block b come first, grouped by block; those across
+  // blocks follow, from cross_pair_start_ / cross_bond_start_ on.
+  std::vector<std::size_t> block_start_{0, 0}, block_pair_start_{0, 0}, block_bond_start_{0, 0};
+  std::size_t cross_pair_start_ = 0, cross_bond_start_ = 0;
+  // Cross-block pairs: force on i (x, y) and shear force (for torques), per cross pair.
+  std::vector<double> pfx_, pfy_, pfs_;
+  // CSR over cross pairs: for particle k, entries [start[k], start[k+1]) = 2·c + side (1: k is j)
   std::vector<std::uint32_t> csr_start_, csr_entry_, bcsr_start_, bcsr_entry_;
+  std::vector<std::uint32_t> gather_particles_;  // particles with any cross-block pair or bond
 
   // Bonds (persistent; broken ones are dropped at the next rebuild).
   std::vector<ParticleId> bid_a_, bid_b_;
@@ -161,9 +171,8 @@ class World {
 
   // Rebuild bookkeeping.
   CellGrid grid_;
-  std::vector<double> x0_, y0_;
   std::vector<double> wall_ax0_, wall_ay0_;
-  double skin_ = 0.0, max_disp2_ = 0.0, r_min_ = 0.0, r_max_ = 0.0;
+  double skin_ = 0.0, disp_bound_ = 0.0, r_min_ = 0.0, r_max_ = 0.0;
   bool rebuild_requested_ = true;
   std::vector<ParticleId> pending_removal_;
   std::vector<ParticleId> removed_ids_;

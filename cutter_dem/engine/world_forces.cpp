@@ -4,6 +4,7 @@
 // its pairs in ascending pair order through the CSR adjacency — the same additions in the same
 // order, hence the same bits.
 #include <cmath>
+#include <limits>
 
 #include "cutter_dem/engine/chunking.hpp"
 #include "cutter_dem/engine/contact_law.hpp"
@@ -20,16 +21,24 @@ struct PairForce {
 };
 
 /// Coefficients of the contact between two disks (or a disk and a wall: ri = rj).
-inline ContactCoefficients coefficients(const ContactModel& m, double ri, double rj, double meff) {
+/// Coefficients of the contact between two disks of masses mi, mj (a wall: ri = rj, mj = inf).
+/// The branches test world-wide settings (perfectly predicted); they skip divisions and square
+/// roots that a given contact model does not need.
+inline ContactCoefficients coefficients(const ContactModel& m, double ri, double rj, double mi, double mj) {
   ContactCoefficients c;
-  c.kn = m.kn + m.modulus * 2.0 * std::min(ri, rj) / (ri + rj);
-  c.ks = c.kn / m.stiffness_ratio;
+  c.kn = m.kn;
+  if (m.modulus != 0.0) c.kn += m.modulus * 2.0 * std::min(ri, rj) / (ri + rj);
+  c.ks = c.kn * (1.0 / m.stiffness_ratio);
   c.friction = m.friction;
-  c.cn = meff * m.normal_gamma;
-  if (m.normal_damping_ratio > 0.0) c.cn += 2.0 * m.normal_damping_ratio * std::sqrt(meff * c.kn);
-  if (m.shear_damping_ratio > 0.0) c.cs = 2.0 * m.shear_damping_ratio * std::sqrt(meff * c.ks);
+  if (m.normal_gamma != 0.0 || m.normal_damping_ratio > 0.0 || m.shear_damping_ratio > 0.0) {
+    const double meff = std::isinf(mj) ? mi : mi * mj / (mi + mj);
+    c.cn = meff * m.normal_gamma;
+    if (m.normal_damping_ratio > 0.0) c.cn += 2.0 * m.normal_damping_ratio * std::sqrt(meff * c.kn);
+    if (m.shear_damping_ratio > 0.0) c.cs = 2.0 * m.shear_damping_ratio * std::sqrt(meff * c.ks);
+  }
   return c;
 }
+constexpr double kWallMass = std::numeric_limits<double>::infinity();
 
 inline PairForce contact_pair(const Particles& P, std::uint32_t i, std::uint32_t j, double& shear,
                               const ContactModel& m, double dt) {
@@ -38,21 +47,24 @@ inline PairForce contact_pair(const Particles& P, std::uint32_t i, std::uint32_t
   if (d2 >= rs * rs) {
     PairForce none;
     if (shear != 0.0) {  // the contact just ended: release its spring energy
-      const double mi = P.mass[i], mj = P.mass[j];
-      none.slip = linear_contact(0.0, 0.0, 0.0, shear, coefficients(m, ri, rj, mi * mj / (mi + mj)), dt).slip_energy;
+      none.slip = linear_contact(0.0, 0.0, 0.0, shear, coefficients(m, ri, rj, P.mass[i], P.mass[j]), dt).slip_energy;
       shear = 0.0;
     }
     return none;
   }
   const double d = std::sqrt(d2);
   double nx = 1.0, ny = 0.0;  // coincident centres: any direction will do
-  if (d > 0.0) { nx = dx / d; ny = dy / d; }
+  if (d > 0.0) {
+    const double inv_d = 1.0 / d;
+    nx = dx * inv_d;
+    ny = dy * inv_d;
+  }
   const double tx = -ny, ty = nx;
   const double dvx = P.vx[j] - P.vx[i], dvy = P.vy[j] - P.vy[i];
   const double vn = dvx * nx + dvy * ny;
   const double vt = dvx * tx + dvy * ty - (P.omega[i] * ri + P.omega[j] * rj);
   const double mi = P.mass[i], mj = P.mass[j];
-  const ContactCoefficients c = coefficients(m, ri, rj, mi * mj / (mi + mj));
+  const ContactCoefficients c = coefficients(m, ri, rj, mi, mj);
   const ContactResponse r = linear_contact(rs - d, vn, vt, shear, c, dt);
   shear = r.shear_spring;
   return {-r.normal * nx + r.shear * tx, -r.normal * ny + r.shear * ty, r.shear, r.slip_energy, r.dashpot_energy};
@@ -60,53 +72,69 @@ inline PairForce contact_pair(const Particles& P, std::uint32_t i, std::uint32_t
 
 }  // namespace
 
-void World::stage_contacts(bool parallel) {
-  const std::size_t np = pi_.size(), nch = chunk_count(np), n = p_.size();
-  chunk_a_.assign(nch, 0.0);
-  chunk_b_.assign(nch, 0.0);
+// Particles are split into a fixed number of contiguous blocks of storage (bands of cells; the
+// count depends on N only, never on the thread count). A pair whose partners lie in one block is
+// scattered directly by the thread that owns the block; a pair across blocks writes its force
+// into per-pair arrays, gathered per particle afterwards through the CSR in ascending order.
+// Per particle the additions are: gravity + external, in-block contacts, in-block bonds,
+// cross-block contacts, cross-block bonds, walls — in pair order within each group, whatever
+// the number of threads.
+template <bool kTrack>
+void World::contacts_kernel() {
+  const std::size_t nblock = block_start_.size() - 1, ncross = pi_.size() - cross_pair_start_;
+  const std::size_t ncc = chunk_count(ncross);
+  chunk_a_.assign(nblock + ncc, 0.0);
+  chunk_b_.assign(nblock + ncc, 0.0);
   const ContactModel m = contact_;
   const double dt = dt_, gx = settings_.gravity_x, gy = settings_.gravity_y;
   Particles& P = p_;
-  if (!parallel) {
-    for (std::size_t k = 0; k < n; ++k) {
-      P.fx[k] = P.mass[k] * gx + P.fext_x[k];
-      P.fy[k] = P.mass[k] * gy + P.fext_y[k];
-      P.torque[k] = 0.0;
-    }
-    for (std::size_t ch = 0; ch < nch; ++ch) {
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (std::size_t blk = 0; blk < nblock; ++blk) {
+      for (std::size_t k = block_start_[blk]; k < block_start_[blk + 1]; ++k) {
+        P.fx[k] = P.mass[k] * gx + P.fext_x[k];
+        P.fy[k] = P.mass[k] * gy + P.fext_y[k];
+        P.torque[k] = 0.0;
+      }
       double slip = 0.0, dash = 0.0;
-      const std::size_t end = std::min(np, (ch + 1) * kChunk);
-      for (std::size_t q = ch * kChunk; q < end; ++q) {
+      for (std::size_t q = block_pair_start_[blk]; q < block_pair_start_[blk + 1]; ++q) {
         const std::uint32_t i = pi_[q], j = pj_[q];
         const PairForce f = contact_pair(P, i, j, pshear_[q], m, dt);
         P.fx[i] += f.fx; P.fy[i] += f.fy; P.torque[i] += P.radius[i] * f.shear;
         P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += P.radius[j] * f.shear;
-        slip += f.slip; dash += f.dashpot;
+        if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
       }
-      chunk_a_[ch] = slip; chunk_b_[ch] = dash;
+      chunk_a_[blk] = slip; chunk_b_[blk] = dash;
     }
-  } else {
-#pragma omp parallel for schedule(static)
-    for (std::size_t ch = 0; ch < nch; ++ch) {
+#pragma omp for schedule(static)
+    for (std::size_t ch = 0; ch < ncc; ++ch) {
       double slip = 0.0, dash = 0.0;
-      const std::size_t end = std::min(np, (ch + 1) * kChunk);
-      for (std::size_t q = ch * kChunk; q < end; ++q) {
+      const std::size_t end = std::min(ncross, (ch + 1) * kChunk);
+      for (std::size_t c = ch * kChunk; c < end; ++c) {
+        const std::size_t q = cross_pair_start_ + c;
         const PairForce f = contact_pair(P, pi_[q], pj_[q], pshear_[q], m, dt);
-        pfx_[q] = f.fx; pfy_[q] = f.fy; pfs_[q] = f.shear;
-        slip += f.slip; dash += f.dashpot;
+        pfx_[c] = f.fx; pfy_[c] = f.fy; pfs_[c] = f.shear;
+        if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
       }
-      chunk_a_[ch] = slip; chunk_b_[ch] = dash;
+      chunk_a_[nblock + ch] = slip; chunk_b_[nblock + ch] = dash;
     }
   }
-  if (settings_.track_energy) {
-    energy_.friction += ordered_sum(chunk_a_, nch);
-    energy_.dashpots += ordered_sum(chunk_b_, nch);
+  if (kTrack) {
+    energy_.friction += ordered_sum(chunk_a_, nblock + ncc);
+    energy_.dashpots += ordered_sum(chunk_b_, nblock + ncc);
   }
 }
 
-void World::stage_bonds(bool parallel) {
+void World::stage_contacts() {
+  if (settings_.track_energy) contacts_kernel<true>();
+  else contacts_kernel<false>();
+}
+
+void World::stage_bonds() {
   const std::size_t nb = bi_.size();
   if (nb == 0) return;
+  const std::size_t nblock = block_start_.size() - 1, ncross = nb - cross_bond_start_;
   const double dt = dt_;
   Particles& P = p_;
   long broke = 0;
@@ -134,17 +162,20 @@ void World::stage_bonds(bool parallel) {
     tj = rj * f.shear - f.moment;
     return 0;
   };
-  if (!parallel) {
-    for (std::size_t b = 0; b < nb; ++b) {
-      double fx, fy, ti, tj;
-      broke += bond(b, fx, fy, ti, tj);
-      const std::uint32_t i = bi_[b], j = bj_[b];
-      P.fx[i] += fx; P.fy[i] += fy; P.torque[i] += ti;
-      P.fx[j] -= fx; P.fy[j] -= fy; P.torque[j] += tj;
-    }
-  } else {
-#pragma omp parallel for schedule(static) reduction(+ : broke)
-    for (std::size_t b = 0; b < nb; ++b) broke += bond(b, bfx_[b], bfy_[b], bti_[b], btj_[b]);
+#pragma omp parallel reduction(+ : broke)
+  {
+#pragma omp for schedule(static)
+    for (std::size_t blk = 0; blk < nblock; ++blk)
+      for (std::size_t b = block_bond_start_[blk]; b < block_bond_start_[blk + 1]; ++b) {
+        double fx, fy, ti, tj;
+        broke += bond(b, fx, fy, ti, tj);
+        const std::uint32_t i = bi_[b], j = bj_[b];
+        P.fx[i] += fx; P.fy[i] += fy; P.torque[i] += ti;
+        P.fx[j] -= fx; P.fy[j] -= fy; P.torque[j] += tj;
+      }
+#pragma omp for schedule(static)
+    for (std::size_t c = 0; c < ncross; ++c)
+      broke += bond(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c]);
   }
   if (broke > 0) record_broken_bonds();
 }
@@ -172,13 +203,13 @@ void World::record_broken_bonds() {
   }
 }
 
-void World::stage_gather(bool /*parallel*/) {
+void World::stage_gather() {
   Particles& P = p_;
-  const std::size_t n = P.size();
-  const double gx = settings_.gravity_x, gy = settings_.gravity_y;
+  const std::size_t ng = gather_particles_.size();
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    double fx = P.mass[k] * gx + P.fext_x[k], fy = P.mass[k] * gy + P.fext_y[k], t = 0.0;
+  for (std::size_t g = 0; g < ng; ++g) {
+    const std::uint32_t k = gather_particles_[g];
+    double fx = P.fx[k], fy = P.fy[k], t = P.torque[k];
     const double r = P.radius[k];
     for (std::uint32_t e = csr_start_[k]; e < csr_start_[k + 1]; ++e) {
       const std::uint32_t code = csr_entry_[e], q = code >> 1;
@@ -214,7 +245,7 @@ void World::stage_wall_contacts() {
     const double d2 = dx * dx + dy * dy, r = P.radius[k];
     if (d2 >= r * r) {
       if (wc_shear_[c] != 0.0) {
-        const ContactCoefficients cc = coefficients(w.model, r, r, P.mass[k]);
+        const ContactCoefficients cc = coefficients(w.model, r, r, P.mass[k], kWallMass);
         slip += linear_contact(0.0, 0.0, 0.0, wc_shear_[c], cc, dt).slip_energy;
         wc_shear_[c] = 0.0;
       }
@@ -226,7 +257,7 @@ void World::stage_wall_contacts() {
     const double tx = -ny, ty = nx;
     const double dvx = w.vx - P.vx[k], dvy = w.vy - P.vy[k];
     const double vn = dvx * nx + dvy * ny, vt = dvx * tx + dvy * ty - P.omega[k] * r;
-    const ContactCoefficients cc = coefficients(w.model, r, r, P.mass[k]);
+    const ContactCoefficients cc = coefficients(w.model, r, r, P.mass[k], kWallMass);
     const ContactResponse res = linear_contact(r - d, vn, vt, wc_shear_[c], cc, dt);
     wc_shear_[c] = res.shear_spring;
     const double fx = -res.normal * nx + res.shear * tx, fy = -res.normal * ny + res.shear * ty;

@@ -13,54 +13,67 @@
 namespace drillsim::dem {
 
 void World::stage_integrate() {
+  const bool damping = settings_.local_damping != 0.0, track = settings_.track_energy;
+  if (damping && track) integrate_kernel<true, true>();
+  else if (damping) integrate_kernel<true, false>();
+  else if (track) integrate_kernel<false, true>();
+  else integrate_kernel<false, false>();
+}
+
+template <bool kDamping, bool kTrack>
+void World::integrate_kernel() {
   Particles& P = p_;
   const std::size_t n = P.size(), nch = chunk_count(n);
   const double dt = dt_, alpha = settings_.local_damping;
   const double gx = settings_.gravity_x, gy = settings_.gravity_y;
-  const bool track = settings_.track_energy;
   const double step_limit = settings_.divergence_fraction * r_min_;
   const double limit2 = (step_limit / dt) * (step_limit / dt);
+  const double rmax2 = r_max_ * r_max_;
   chunk_a_.assign(nch, 0.0);
   chunk_b_.assign(nch, 0.0);
   chunk_c_.assign(nch, 0.0);
-  double max_disp2 = 0.0;
+  double max_v2 = 0.0;
   long bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) reduction(+ : bad)
+#pragma omp parallel for schedule(static) reduction(max : max_v2) reduction(+ : bad)
   for (std::size_t ch = 0; ch < nch; ++ch) {
     double damp = 0.0, grav = 0.0, ext = 0.0;
     const std::size_t end = std::min(n, (ch + 1) * kChunk);
     for (std::size_t k = ch * kChunk; k < end; ++k) {
-      const double fx = P.fx[k], fy = P.fy[k], t = P.torque[k];
-      const double dfx = local_damping_force(fx, P.vx[k], alpha);
-      const double dfy = local_damping_force(fy, P.vy[k], alpha);
-      const double dt_ = local_damping_force(t, P.omega[k], alpha);
-      const double vx = P.vx[k] + (fx + dfx) * P.inv_mass[k] * dt;
-      const double vy = P.vy[k] + (fy + dfy) * P.inv_mass[k] * dt;
-      const double w = P.omega[k] + (t + dt_) * P.inv_inertia[k] * dt;
+      double fx = P.fx[k], fy = P.fy[k], t = P.torque[k];
+      double dfx = 0.0, dfy = 0.0, dft = 0.0;
+      if constexpr (kDamping) {
+        dfx = local_damping_force(fx, P.vx[k], alpha);
+        dfy = local_damping_force(fy, P.vy[k], alpha);
+        dft = local_damping_force(t, P.omega[k], alpha);
+        fx += dfx; fy += dfy; t += dft;
+      }
+      const double vx = P.vx[k] + fx * P.inv_mass[k] * dt;
+      const double vy = P.vy[k] + fy * P.inv_mass[k] * dt;
+      const double w = P.omega[k] + t * P.inv_inertia[k] * dt;
       P.vx[k] = vx; P.vy[k] = vy; P.omega[k] = w;
       P.x[k] += vx * dt; P.y[k] += vy * dt; P.theta[k] += w * dt;
-      const double ex = P.x[k] - x0_[k], ey = P.y[k] - y0_[k];
-      max_disp2 = std::max(max_disp2, ex * ex + ey * ey);
-      const double wr = w * P.radius[k];
-      bad += !(vx * vx + vy * vy + wr * wr <= limit2);  // also catches NaN
-      if (track) {
-        damp -= (dfx * vx + dfy * vy + dt_ * w) * dt;
+      const double v2 = vx * vx + vy * vy;
+      max_v2 = std::max(max_v2, v2);
+      bad += !(v2 + w * w * rmax2 <= limit2);  // also catches NaN
+      if constexpr (kTrack) {
+        damp -= (dfx * vx + dfy * vy + dft * w) * dt;
         grav += P.mass[k] * (gx * vx + gy * vy) * dt;
         ext += (P.fext_x[k] * vx + P.fext_y[k] * vy) * dt;
       }
     }
     chunk_a_[ch] = damp; chunk_b_[ch] = grav; chunk_c_[ch] = ext;
   }
-  max_disp2_ = max_disp2;
-  if (track) {
+  // No particle has moved further than Σ max|v| Δt since the last rebuild: a bound that needs
+  // no reference positions (fewer arrays to stream through every step).
+  disp_bound_ += std::sqrt(max_v2) * dt;
+  if (kTrack) {
     energy_.local_damping += ordered_sum(chunk_a_, nch);
     energy_.gravity_work += ordered_sum(chunk_b_, nch);
     energy_.external_work += ordered_sum(chunk_c_, nch);
   }
   if (bad > 0) {
     for (std::size_t k = 0; k < n; ++k) {
-      const double wr = P.omega[k] * P.radius[k];
-      const double v2 = P.vx[k] * P.vx[k] + P.vy[k] * P.vy[k] + wr * wr;
+      const double v2 = P.vx[k] * P.vx[k] + P.vy[k] * P.vy[k] + P.omega[k] * P.omega[k] * rmax2;
       if (v2 <= limit2) continue;
       throw SimulationError(fmt::format(
           "the simulation diverged at step {}, t = {:.6g} s: particle {} moves {:.3g} m in one step "

@@ -32,7 +32,7 @@ double segment_distance2(const Wall& w, double px, double py) {
 
 bool World::needs_rebuild() const {
   if (rebuild_requested_) return true;
-  const double d = std::sqrt(max_disp2_);
+  const double d = disp_bound_;
   if (2.0 * d > skin_) return true;
   double wd = 0.0;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -55,7 +55,7 @@ void World::rebuild() {
   remove_pending_particles();
   if (p_.size() == 0) {
     pi_.clear(); pj_.clear(); pkey_.clear(); pshear_.clear(); wc_p_.clear(); wc_wall_.clear(); wc_key_.clear();
-    wc_shear_.clear(); build_csr(); dt_critical_ = std::numeric_limits<double>::infinity();
+    wc_shear_.clear(); bi_.clear(); bj_.clear(); partition_into_blocks(); build_csr(); dt_critical_ = std::numeric_limits<double>::infinity();
     if (settings_.fixed_timestep > 0) dt_ = settings_.fixed_timestep;
     rebuild_requested_ = false;
     return;
@@ -66,6 +66,7 @@ void World::rebuild() {
 
   sort_into_cells();
   build_pairs();
+  partition_into_blocks();
   pshear_.resize(pi_.size());
   for (std::size_t q = 0; q < pi_.size(); ++q) pshear_[q] = contacts.empty() ? 0.0 : find_carried(contacts, pkey_[q]);
 
@@ -77,15 +78,13 @@ void World::rebuild() {
   build_csr();
   compute_timestep();
 
-  x0_ = p_.x;
-  y0_ = p_.y;
   wall_ax0_.resize(walls_.size());
   wall_ay0_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_ax0_[w] = walls_[w].ax;
     wall_ay0_[w] = walls_[w].ay;
   }
-  max_disp2_ = 0.0;
+  disp_bound_ = 0.0;
   rebuild_requested_ = false;
   ++rebuilds_;
 }
@@ -216,24 +215,66 @@ void World::build_wall_candidates() {
     }
 }
 
+void World::partition_into_blocks() {
+  // The block count depends on N only (never on threads): 8 bands for large worlds.
+  const std::size_t n = p_.size();
+  const std::size_t nblock = std::clamp<std::size_t>(n / 2048, 1, 8);
+  const std::size_t size = (n + nblock - 1) / nblock;
+  block_start_.assign(nblock + 1, 0);
+  for (std::size_t b = 0; b <= nblock; ++b) block_start_[b] = std::min(n, b * size);
+  auto block = [size](std::uint32_t k) { return k / size; };
+  // Stable partition of pairs (already ordered by i): in-block pairs by block, then cross pairs.
+  auto partition = [&](std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, std::vector<std::size_t>& start,
+                       std::size_t& cross, auto&& permute_rest) {
+    const std::size_t m = a.size();
+    std::vector<std::size_t> count(nblock + 1, 0);
+    for (std::size_t q = 0; q < m; ++q) ++count[block(a[q]) == block(b[q]) ? block(a[q]) : nblock];
+    start.assign(nblock + 1, 0);
+    for (std::size_t blk = 0; blk < nblock; ++blk) start[blk + 1] = start[blk] + count[blk];
+    cross = start[nblock];
+    std::vector<std::size_t> fill(start.begin(), start.end());
+    fill.push_back(cross);
+    fill[nblock] = cross;
+    std::vector<std::uint32_t> order(m);
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t g = block(a[q]) == block(b[q]) ? block(a[q]) : nblock;
+      order[fill[g]++] = static_cast<std::uint32_t>(q);
+    }
+    auto apply = [&order](auto& v) {
+      auto copy = v;
+      for (std::size_t q = 0; q < order.size(); ++q) v[q] = copy[order[q]];
+    };
+    apply(a); apply(b);
+    permute_rest(apply);
+  };
+  partition(pi_, pj_, block_pair_start_, cross_pair_start_, [&](auto& apply) { apply(pkey_); });
+  partition(bi_, bj_, block_bond_start_, cross_bond_start_, [&](auto& apply) {
+    apply(bid_a_); apply(bid_b_); apply(bprops_); apply(bforces_); apply(balive_);
+  });
+}
+
 void World::build_csr() {
   const std::size_t n = p_.size();
-  auto build = [n](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
+  auto build = [n](const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, std::size_t from,
                    std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& entry) {
     start.assign(n + 1, 0);
-    for (std::size_t q = 0; q < a.size(); ++q) { ++start[a[q] + 1]; ++start[b[q] + 1]; }
+    for (std::size_t q = from; q < a.size(); ++q) { ++start[a[q] + 1]; ++start[b[q] + 1]; }
     for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
-    entry.resize(2 * a.size());
+    entry.resize(2 * (a.size() - from));
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t q = 0; q < a.size(); ++q) {  // ascending pair order per particle
-      entry[fill[a[q]]++] = static_cast<std::uint32_t>(2 * q);
-      entry[fill[b[q]]++] = static_cast<std::uint32_t>(2 * q + 1);
+    for (std::size_t q = from; q < a.size(); ++q) {  // ascending pair order per particle
+      entry[fill[a[q]]++] = static_cast<std::uint32_t>(2 * (q - from));
+      entry[fill[b[q]]++] = static_cast<std::uint32_t>(2 * (q - from) + 1);
     }
   };
-  build(pi_, pj_, csr_start_, csr_entry_);
-  build(bi_, bj_, bcsr_start_, bcsr_entry_);
-  pfx_.resize(pi_.size()); pfy_.resize(pi_.size()); pfs_.resize(pi_.size());
-  bfx_.resize(bi_.size()); bfy_.resize(bi_.size()); bti_.resize(bi_.size()); btj_.resize(bi_.size());
+  build(pi_, pj_, cross_pair_start_, csr_start_, csr_entry_);
+  build(bi_, bj_, cross_bond_start_, bcsr_start_, bcsr_entry_);
+  gather_particles_.clear();
+  for (std::uint32_t k = 0; k < n; ++k)
+    if (csr_start_[k + 1] > csr_start_[k] || bcsr_start_[k + 1] > bcsr_start_[k]) gather_particles_.push_back(k);
+  const std::size_t nc = pi_.size() - cross_pair_start_, nbc = bi_.size() - cross_bond_start_;
+  pfx_.resize(nc); pfy_.resize(nc); pfs_.resize(nc);
+  bfx_.resize(nbc); bfy_.resize(nbc); bti_.resize(nbc); btj_.resize(nbc);
 }
 
 void World::compute_timestep() {
