@@ -9,6 +9,7 @@ namespace {
 const std::map<std::string, SceneFactory>& registry() {
   // One entry per scene kind; each factory lives in app/scenes/<kind>_scene.cpp.
   static const std::map<std::string, SceneFactory> r = {
+      {"drill", make_drill_scene},
       {"dem_benchmark", make_dem_benchmark_scene},
   };
   return r;

@@ -5,5 +5,6 @@
 #include "app/scene.hpp"
 
 namespace drillsim::app {
+std::unique_ptr<Scene> make_drill_scene(const Config& root);
 std::unique_ptr<Scene> make_dem_benchmark_scene(const Config& root);
 }  // namespace drillsim::app
