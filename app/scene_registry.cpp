@@ -11,6 +11,7 @@ const std::map<std::string, SceneFactory>& registry() {
   static const std::map<std::string, SceneFactory> r = {
       {"drill", make_drill_scene},
       {"dem_benchmark", make_dem_benchmark_scene},
+      {"ucs", make_ucs_scene},
   };
   return r;
 }

@@ -1,0 +1,51 @@
+#include "cutter_dem/genesis/genesis_recipe.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace drillsim::dem {
+
+GenesisRecipe GenesisRecipe::of(const Material& m, double width, double height, double isotropic_stress) {
+  GenesisRecipe r;
+  r.width = width;
+  r.height = height;
+  r.radius_min = m.radius_min;
+  r.radius_ratio = m.radius_ratio;
+  r.radius_distribution = m.radius_distribution;
+  r.bulk_density = m.bulk_density;
+  r.contact_modulus = m.contact_modulus;
+  r.stiffness_ratio = m.contact_stiffness_ratio;
+  r.isotropic_stress = isotropic_stress;
+  r.seed = m.seed;
+  return r;
+}
+
+void GenesisRecipe::validate() const {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw InputError("specimen genesis: " + what);
+  };
+  need(width > 0 && height > 0, "width and height must be > 0");
+  need(radius_min > 0 && radius_ratio >= 1, "radius_min > 0 and radius_ratio >= 1 required");
+  need(width > 4 * radius_min * radius_ratio && height > 4 * radius_min * radius_ratio,
+       fmt::format("the box ({:g} x {:g} m) must be at least 4 of the largest grains ({:g} m) across", width, height,
+                   2 * radius_min * radius_ratio));
+  need(porosity > 0.05 && porosity < 0.5, "porosity must be in (0.05, 0.5)");
+  need(isotropic_stress >= 0, "isotropic_stress must be >= 0");
+  need(local_damping >= 0 && local_damping < 1, "local_damping must be in [0, 1)");
+  need(timestep_safety > 0 && timestep_safety <= 1, "timestep_safety must be in (0, 1]");
+  const double n = width * height / (3.14159 * radius_min * radius_min);
+  need(n < 2e6, fmt::format("about {:.0f} particles: too many (R_min too small for the box)", n));
+}
+
+std::string GenesisRecipe::text() const {
+  return fmt::format(
+      "genesis v1\nwidth {:.17g}\nheight {:.17g}\nradius_min {:.17g}\nradius_ratio {:.17g}\ndistribution {}\n"
+      "porosity {:.17g}\nisotropic_stress {:.17g}\nisotropic_tolerance {:.17g}\nbulk_density {:.17g}\n"
+      "contact_modulus {:.17g}\nstiffness_ratio {:.17g}\nlocal_damping {:.17g}\ntimestep_safety {:.17g}\n"
+      "min_contacts {}\nseed {}\n",
+      width, height, radius_min, radius_ratio, radius_distribution, porosity, isotropic_stress, isotropic_tolerance,
+      bulk_density, contact_modulus, stiffness_ratio, local_damping, timestep_safety, min_contacts, seed);
+}
+
+}  // namespace drillsim::dem

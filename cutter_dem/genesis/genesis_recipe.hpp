@@ -1,0 +1,34 @@
+#pragma once
+// Everything that makes a specimen (the packing before bonds): its recipe text is hashed to name
+// the cached specimen, so a changed value never picks up a stale one.
+#include <cstdint>
+#include <string>
+
+#include "cutter_dem/material/material.hpp"
+
+namespace drillsim::dem {
+
+struct GenesisRecipe {
+  double width = 0.05, height = 0.1;    // box, m
+  double radius_min = 1.4e-3;           // m
+  double radius_ratio = 1.66;
+  std::string radius_distribution = "uniform";
+  double porosity = 0.16;               // target of the growth stage (2D)
+  double isotropic_stress = 1e6;        // Pa, installed in step 2 (about 1% of the expected UCS)
+  double isotropic_tolerance = 0.2;     // relative
+  double bulk_density = 2620.0;         // kg/m³
+  double contact_modulus = 83e9;        // Pa
+  double stiffness_ratio = 3.8;
+  double local_damping = 0.7;
+  double timestep_safety = 0.8;
+  int min_contacts = 3;                 // fewer: a floater, removed
+  std::uint64_t seed = 1;
+
+  /// The genesis recipe of a specimen of `material` in a width × height box.
+  static GenesisRecipe of(const Material& m, double width, double height, double isotropic_stress);
+  void validate() const;
+  /// Canonical text of every field (hashed for the cache).
+  std::string text() const;
+};
+
+}  // namespace drillsim::dem

@@ -1,0 +1,40 @@
+#include "cutter_dem/material/bond_specimen.hpp"
+
+#include <cmath>
+
+#include "core/random.hpp"
+#include "cutter_dem/engine/bond_law.hpp"
+
+namespace drillsim::dem {
+
+ContactModel contact_model_of(const Material& m) {
+  ContactModel c;
+  c.modulus = m.contact_modulus;
+  c.stiffness_ratio = m.contact_stiffness_ratio;
+  c.friction = m.friction;
+  return c;
+}
+
+World make_bonded_world(const Specimen& s, const Material& m, const WorldSettings& settings) {
+  World w(settings);
+  w.set_contact_model(contact_model_of(m));
+  for (std::size_t k = 0; k < s.size(); ++k) w.add_particle(s.x[k], s.y[k], s.radius[k], s.particle_density);
+  Random rng(Random::derive(m.seed, 0xb0d5));
+  auto positive_normal = [&rng](double mean, double sd) {
+    for (;;) {
+      const double v = rng.normal(mean, sd);
+      if (v > 0.0) return v;
+    }
+  };
+  const double tan_phi = std::tan(m.bond_friction_angle);
+  for (std::size_t b = 0; b < s.touch_a.size(); ++b) {
+    const auto i = s.touch_a[b], j = s.touch_b[b];
+    const double sigma = positive_normal(m.tensile_strength_mean, m.tensile_strength_sd);
+    const double tau = positive_normal(m.shear_strength_mean, m.shear_strength_sd);
+    w.add_bond(i, j, make_bond_properties(s.radius[i], s.radius[j], m.bond_modulus, m.bond_stiffness_ratio,
+                                          m.bond_radius_multiplier, sigma, tau, tan_phi));
+  }
+  return w;
+}
+
+}  // namespace drillsim::dem

@@ -1,0 +1,68 @@
+#include "cutter_dem/ucs/ucs_output.hpp"
+
+#include "core/hdf5_io.hpp"
+#include "cutter_dem/engine/vtk_writer.hpp"
+
+namespace drillsim::dem {
+
+namespace {
+void write_snapshot(h5::Writer& w, const std::string& group, const ParticleSnapshot& s) {
+  w.write(group + "/x_m", s.x);
+  w.write(group + "/y_m", s.y);
+  w.write(group + "/radius_m", s.radius);
+  w.write(group + "/vx_m_per_s", s.vx);
+  w.write(group + "/vy_m_per_s", s.vy);
+  w.write_int(group + "/id", {s.id.begin(), s.id.end()});
+  w.write_int(group + "/bond_a", {s.bond_a.begin(), s.bond_a.end()});
+  w.write_int(group + "/bond_b", {s.bond_b.begin(), s.bond_b.end()});
+  w.attribute(group, "time_s", s.time);
+}
+}  // namespace
+
+void write_ucs_results(const std::filesystem::path& dir, const UcsResult& r, const Specimen& s,
+                       const std::string& recipe_yaml) {
+  h5::Writer w(dir / "results.h5");
+  const UcsCurve& c = r.curve;
+  w.write("/curve/time_s", c.time);
+  w.write("/curve/axial_strain", c.axial_strain);
+  w.write("/curve/lateral_strain", c.lateral_strain);
+  w.write("/curve/axial_stress_Pa", c.axial_stress);
+  w.write("/curve/lateral_stress_Pa", c.lateral_stress);
+  w.write_int("/curve/cracks_tensile", {c.cracks_tensile.begin(), c.cracks_tensile.end()});
+  w.write_int("/curve/cracks_shear", {c.cracks_shear.begin(), c.cracks_shear.end()});
+  std::vector<double> t, x, y, e;
+  std::vector<std::int64_t> mode, a, b;
+  for (const BrokenBond& k : r.cracks) {
+    t.push_back(k.time); x.push_back(k.x); y.push_back(k.y); e.push_back(k.energy);
+    mode.push_back(k.mode == BondFailure::Tensile ? 1 : 2);
+    a.push_back(k.a); b.push_back(k.b);
+  }
+  w.write("/cracks/time_s", t);
+  w.write("/cracks/x_m", x);
+  w.write("/cracks/y_m", y);
+  w.write("/cracks/energy_J_per_m", e);
+  w.write_int("/cracks/mode", mode);  // 1 tensile, 2 shear
+  w.write_int("/cracks/particle_a", a);
+  w.write_int("/cracks/particle_b", b);
+  write_snapshot(w, "/start", r.start);
+  write_snapshot(w, "/peak", r.peak);
+  write_snapshot(w, "/end", r.end);
+  w.attribute("/", "youngs_modulus_Pa", r.figures.youngs_modulus);
+  w.attribute("/", "poisson_ratio", r.figures.poisson_ratio);
+  w.attribute("/", "ucs_Pa", r.figures.ucs);
+  w.attribute("/", "strain_at_half_peak", r.figures.strain_at_half_peak);
+  w.attribute("/", "strain_at_peak", r.figures.strain_at_peak);
+  w.attribute("/", "specimen_recipe_hash", s.recipe_hash);
+  w.attribute("/", "recipe", recipe_yaml);
+  w.stamp_provenance();
+  w.commit();
+
+  write_particles_vtk(dir / "particles_start.vtk", r.start.x, r.start.y, r.start.radius, r.start.vx, r.start.vy,
+                      r.start.id);
+  write_particles_vtk(dir / "particles_peak.vtk", r.peak.x, r.peak.y, r.peak.radius, r.peak.vx, r.peak.vy, r.peak.id);
+  write_particles_vtk(dir / "particles_end.vtk", r.end.x, r.end.y, r.end.radius, r.end.vx, r.end.vy, r.end.id);
+  write_cracks_vtk(dir / "cracks_peak.vtk", r.cracks, r.peak.time);
+  write_cracks_vtk(dir / "cracks_end.vtk", r.cracks, r.end.time);
+}
+
+}  // namespace drillsim::dem

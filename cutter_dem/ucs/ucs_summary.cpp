@@ -1,0 +1,42 @@
+#include "cutter_dem/ucs/ucs_summary.hpp"
+
+#include <algorithm>
+
+namespace drillsim::dem {
+
+void fill_ucs_summary(Summary& s, const UcsResult& r, const Specimen& sp, const UcsScene& u, bool reused,
+                      const std::filesystem::path& specimen_file) {
+  s.set("youngs_modulus_Pa", r.figures.youngs_modulus);
+  s.set("poisson_ratio", r.figures.poisson_ratio);
+  s.set("ucs_Pa", r.figures.ucs);
+  const long tensile = std::count_if(r.cracks.begin(), r.cracks.end(),
+                                     [](const BrokenBond& b) { return b.mode == BondFailure::Tensile; });
+  s.set("cracks_tensile", static_cast<std::int64_t>(tensile));
+  s.set("cracks_shear", static_cast<std::int64_t>(r.cracks.size()) - tensile);
+  s.set("particles", r.particles);
+  s.set("bonds", r.bonds);
+  s.set("particle_steps_per_second", r.particle_steps_per_second);
+  s.set("steps", static_cast<std::int64_t>(r.steps));
+  s.set("loop_seconds", r.loop_seconds);
+  s.set("timestep_s", r.timestep);
+  s.set("critical_timestep_s", r.critical_timestep);
+  s.set("timestep_safety", u.test.timestep_safety);
+  s.set("local_damping", u.test.local_damping);
+  s.set("platen_speed_m_per_s", u.test.platen_speed);
+  s.set("strain_rate_per_s", 2.0 * u.test.platen_speed / r.height0);
+  s.set("confining_stress_Pa", u.test.confining_stress);
+  s.set("radius_min_m", u.material.radius_min);
+  s.set("specimen_width_m", r.width0);
+  s.set("specimen_height_m", r.height0);
+  s.set("porosity", sp.porosity);
+  s.set("genesis_isotropic_stress_Pa", sp.isotropic_stress);
+  s.set("floaters_removed", static_cast<std::int64_t>(sp.floaters_removed));
+  s.set("axial_strain_at_peak", r.figures.strain_at_peak);
+  s.set("axial_strain_at_half_peak", r.figures.strain_at_half_peak);
+  s.set("specimen_reused", reused);
+  s.set("specimen_file", specimen_file.string());
+  s.set("fidelity", u.fidelity);
+  s.set("stop_reason", r.stop_reason);
+}
+
+}  // namespace drillsim::dem
