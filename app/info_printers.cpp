@@ -1,9 +1,123 @@
 #include "app/info_printers.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/surrogate_table.hpp"
+#include "core/table_consistency.hpp"
+
 namespace drillsim::app {
+namespace {
+
+struct Spread {
+  double min = std::numeric_limits<double>::infinity(), max = -std::numeric_limits<double>::infinity();
+  double mean_rel_std = 0;  // mean of std / value over the present cases
+  std::size_t n = 0;
+};
+
+Spread spread_of(const SurrogateTable& t, const std::vector<double>& v, const std::vector<double>& s) {
+  Spread out;
+  double rel = 0;
+  std::size_t nrel = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (t.is_missing(i)) continue;
+    ++out.n;
+    out.min = std::min(out.min, v[i]);
+    out.max = std::max(out.max, v[i]);
+    if (std::abs(v[i]) > 0 && std::isfinite(s[i])) {
+      rel += s[i] / std::abs(v[i]);
+      ++nrel;
+    }
+  }
+  out.mean_rel_std = nrel ? rel / nrel : 0.0;
+  return out;
+}
+
+void print_surrogate_table(const h5::Reader& reader) {
+  const SurrogateTable t = SurrogateTable::read(reader.path());
+  std::printf("%s: surrogate table (format %s)\n", reader.path().string().c_str(),
+              reader.has_attribute("/", "format_version") ? fmt::format("{:g}", reader.attribute_double("/", "format_version")).c_str() : "?");
+  std::printf("  made by drillsim %s (%s) at %s, recipe hash %s\n", t.drillsim_version.c_str(), t.git_revision.c_str(),
+              t.created_at.c_str(), t.recipe_hash.c_str());
+  std::printf("axes (fields are [%s]):\n", [&] {
+    std::string s;
+    for (const auto& a : t.axes()) s += (s.empty() ? "" : " x ") + std::to_string(a.size());
+    return s;
+  }().c_str());
+  for (const auto& a : t.axes()) {
+    std::string pts;
+    for (std::size_t i = 0; i < a.size() && i < 8; ++i) pts += fmt::format("{}{:g}", i ? ", " : "", a.values[i]);
+    if (a.size() > 8) pts += fmt::format(", ... ({} more)", a.size() - 8);
+    std::printf("  %-20s %3zu point(s) in [%g, %g]: %s\n", a.name.c_str(), a.size(), a.min(), a.max(), pts.c_str());
+  }
+  const std::size_t failed = t.cases_failed(), missing = t.cases_missing();
+  double wall = 0;
+  for (std::size_t i = 0; i < t.case_count(); ++i) wall += t.case_info(i).wall_seconds;
+  std::printf("cases: %zu, done %zu, failed %zu, pending %zu; total case time %.4g s\n", t.case_count(),
+              t.case_count() - missing, failed, missing - failed, wall);
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < t.case_count() && shown < 20; ++i) {
+    if (!t.is_missing(i)) continue;
+    const auto& c = t.case_info(i);
+    std::printf("  missing case %zu (%s): %s%s\n", i, t.describe_point(i).c_str(), to_string(c.status),
+                c.failure_reason.empty() ? "" : (": " + c.failure_reason).c_str());
+    ++shown;
+  }
+  if (missing > shown) std::printf("  ... and %zu more missing cases\n", missing - shown);
+  const Spread d = spread_of(t, t.cut_depth(), t.cut_depth_std());
+  const Spread h = spread_of(t, t.horizontal_force(), t.horizontal_force_std());
+  if (d.n > 0) {
+    std::printf("values over %zu present cases:\n", d.n);
+    std::printf("  mean cut depth            %.4g .. %.4g mm, spread (std / mean) %.2g%% on average\n", d.min * 1e3,
+                d.max * 1e3, 100 * d.mean_rel_std);
+    std::printf("  mean horizontal force     %.4g .. %.4g kN/m, spread %.2g%% on average\n", h.min * 1e-3, h.max * 1e-3,
+                100 * h.mean_rel_std);
+  }
+  const ConsistencyReport rep = check_table_consistency(t);
+  if (rep.ok()) {
+    std::printf("consistency: ok (%zu neighbour pairs checked: depth does not fall as force rises nor rise as BHP "
+                "rises beyond the standard error)\n",
+                rep.pairs_checked);
+  } else {
+    std::printf("consistency: %zu violation(s) in %zu neighbour pairs beyond the standard error:\n",
+                rep.violations.size(), rep.pairs_checked);
+    std::size_t n = 0;
+    for (const auto& v : rep.violations) {
+      if (n++ == 20) {
+        std::printf("  ...\n");
+        break;
+      }
+      std::printf("  %s: case %zu (%s) -> case %zu: depth changes by %.3g mm, standard error %.3g mm\n", v.law.c_str(),
+                  v.from_case, t.describe_point(v.from_case).c_str(), v.to_case, v.change_m * 1e3,
+                  v.standard_error_m * 1e3);
+    }
+  }
+  std::printf("recipe:\n");
+  std::size_t start = 0;
+  while (start < t.recipe.size()) {
+    const std::size_t nl = t.recipe.find('\n', start);
+    const std::string line = t.recipe.substr(start, nl == std::string::npos ? std::string::npos : nl - start);
+    std::printf("  | %s\n", line.c_str());
+    if (nl == std::string::npos) break;
+    start = nl + 1;
+  }
+}
+
+}  // namespace
+
 bool print_specialised_info(const h5::Reader& reader) {
   if (!reader.has_attribute("/", "kind")) return false;
-  // Known kinds are added here as their modules land (surrogate_table: the table sweep).
+  const std::string kind = reader.attribute_string("/", "kind");
+  if (kind == surrogate_table_kind) {
+    print_surrogate_table(reader);
+    return true;
+  }
   return false;
 }
+
 }  // namespace drillsim::app

@@ -41,9 +41,9 @@ void SyntheticCutterLaw::validate() const {
 std::string SyntheticCutterLaw::recipe_yaml() const {
   return fmt::format(
       "synthetic_law: \"d = F_ref/(zeta*eps)*(F/F_ref)^n, h = eps*d, eps = (eps0 + k_P*BHP)*(V/V_ref)^beta\"\n"
-      "intrinsic_specific_energy_Pa: {:.17g}\nzeta: {:.17g}\nbhp_coefficient: {:.17g}\nspeed_exponent: {:.17g}\n"
-      "reference_speed_m_per_s: {:.17g}\nforce_exponent: {:.17g}\nreference_force_N_per_m: {:.17g}\n"
-      "relative_spread: {:.17g}\n",
+      "intrinsic_specific_energy_Pa: {}\nzeta: {}\nbhp_coefficient: {}\nspeed_exponent: {}\n"
+      "reference_speed_m_per_s: {}\nforce_exponent: {}\nreference_force_N_per_m: {}\n"
+      "relative_spread: {}\n",
       intrinsic_specific_energy_Pa, force_ratio_zeta, bhp_coefficient, speed_exponent, reference_speed_m_per_s,
       force_exponent, reference_force_N_per_m, relative_spread);
 }
@@ -74,7 +74,7 @@ SurrogateTable make_synthetic_table(const SyntheticTableSpec& spec) {
   std::string grid;
   for (const auto& a : t.axes()) {
     grid += fmt::format("  {}: [", a.name);
-    for (std::size_t i = 0; i < a.size(); ++i) grid += fmt::format("{}{:.17g}", i ? ", " : "", a.values[i]);
+    for (std::size_t i = 0; i < a.size(); ++i) grid += fmt::format("{}{}", i ? ", " : "", a.values[i]);
     grid += "]\n";
   }
   t.recipe = fmt::format("kind: synthetic\nname: {}\n{}grid:\n{}", spec.name, spec.law.recipe_yaml(), grid);

@@ -1,0 +1,31 @@
+#pragma once
+// YAML -> the bit model's plain structs (options, tables, layouts, operating points), at the edge.
+//
+//   table: ../../tables/synthetic_carthage.h5      one table for every cutter, or
+//   tables: [{file: a.h5, back_rake: 15 deg}, {file: b.h5, back_rake: 25 deg}]
+//   table_axes: {amplitude_N_per_m: 0}             pins axes beyond force, speed and BHP
+//   model: {rings: default, interpolation: multilinear, clamp: false, low_speed: clamp,
+//           load_share: equal, settle: true, overload_force_per_width: 1.5 MN/m}
+// `rings` takes a preset (coarse 50, default 150, fine 600) or a number.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bit_model/bit_model.hpp"
+#include "core/config.hpp"
+
+namespace drillsim::bit {
+
+struct ModelSettings {
+  BitModelOptions options;
+  bool settle = true;                 // also compute the settled share
+  std::string rings_preset;           // "coarse", "default", "fine" or "custom"
+};
+
+ModelSettings read_model_settings(const Config& model);
+/// Reads every table named under `table` / `tables` (pinning `table_axes`), checking each file now.
+std::vector<TableSpec> read_table_specs(const Config& root, InterpolationOptions pin_options);
+/// The ring count of a preset name; nothing for an unknown name.
+std::optional<std::size_t> ring_preset(const std::string& name);
+
+}  // namespace drillsim::bit
