@@ -125,30 +125,46 @@ std::vector<double> TableInterpolator::point_from(const std::map<std::string, do
 
 CaseValues TableInterpolator::at(const std::map<std::string, double>& named) { return at(point_from(named)); }
 
-double TableInterpolator::reduce(const std::vector<double>& field, std::size_t axis, std::size_t offset) const {
-  const auto& ax = table_->axes()[axis];
-  const std::size_t stride = table_->stride(axis);
-  const GridPosition& p = pos_[axis];
-  const bool last = axis + 1 == table_->axis_count();
-  auto value = [&](std::size_t i) { return last ? field[offset + i * stride] : reduce(field, axis + 1, offset + i * stride); };
+namespace {
+double reduce_grid(InterpolationScheme scheme, const std::vector<std::span<const double>>& grids,
+                   const std::vector<std::size_t>& strides, const double* field, std::span<const GridPosition> pos,
+                   std::size_t axis, std::size_t offset) {
+  const std::span<const double> ax = grids[axis];
+  const std::size_t stride = strides[axis];
+  const GridPosition& p = pos[axis];
+  const bool last = axis + 1 == grids.size();
+  auto value = [&](std::size_t i) {
+    return last ? field[offset + i * stride] : reduce_grid(scheme, grids, strides, field, pos, axis + 1, offset + i * stride);
+  };
   const std::size_t n = ax.size();
   if (n == 1 || p.t == 0.0) return value(p.lo);
   if (p.t == 1.0) return value(p.lo + 1);
-  if (options_.scheme == InterpolationScheme::multilinear || n == 2) {
-    return (1.0 - p.t) * value(p.lo) + p.t * value(p.lo + 1);
-  }
+  if (scheme == InterpolationScheme::multilinear || n == 2) return (1.0 - p.t) * value(p.lo) + p.t * value(p.lo + 1);
   // Cubic: the four nodes lo-1 .. lo+2 (fewer at the ends) decide the slopes at lo and lo+1.
   const std::size_t i0 = p.lo > 0 ? p.lo - 1 : 0;
   const std::size_t i1 = std::min(p.lo + 2, n - 1);
   double y[4];
   for (std::size_t i = i0; i <= i1; ++i) y[i - i0] = value(i);
-  const std::span<const double> sub(ax.values.data() + i0, i1 - i0 + 1);
-  // A subspan end is a true end only where it is the grid's end; otherwise the node is interior
-  // in the subspan as well (it has a neighbour on each side there).
+  // A node inside the subspan has its neighbours there; a subspan end is the grid's own end.
+  const std::span<const double> sub = ax.subspan(i0, i1 - i0 + 1);
   const double m0 = pchip_slope_at(sub, y, 1, p.lo - i0);
   const double m1 = pchip_slope_at(sub, y, 1, p.lo + 1 - i0);
-  const HermiteBasis b = HermiteBasis::at(p.t, ax.values[p.lo + 1] - ax.values[p.lo]);
+  const HermiteBasis b = HermiteBasis::at(p.t, ax[p.lo + 1] - ax[p.lo]);
   return b.b[0] * y[p.lo - i0] + b.b[1] * y[p.lo + 1 - i0] + b.b[2] * m0 + b.b[3] * m1;
+}
+}  // namespace
+
+double interpolate_grid(InterpolationScheme scheme, const std::vector<std::span<const double>>& grids,
+                        const double* values, std::span<const GridPosition> pos) {
+  std::vector<std::size_t> strides(grids.size(), 1);
+  for (std::size_t a = grids.size(); a-- > 1;) strides[a - 1] = strides[a] * grids[a].size();
+  return reduce_grid(scheme, grids, strides, values, pos, 0, 0);
+}
+
+double TableInterpolator::reduce(const std::vector<double>& field, std::size_t, std::size_t) const {
+  std::vector<std::span<const double>> grids;
+  for (const auto& a : table_->axes()) grids.emplace_back(a.values);
+  return interpolate_grid(options_.scheme, grids, field.data(), pos_);
 }
 
 CaseValues TableInterpolator::at(std::span<const double> point) {

@@ -70,6 +70,12 @@ struct HermiteBasis {
 double interpolate_1d(InterpolationScheme scheme, std::span<const double> grid, const double* y, std::size_t stride,
                       const GridPosition& p);
 
+/// Tensor-product interpolation of a row-major grid (any number of axes) at positions `pos` (one
+/// per axis, from locate()), reducing the last axis first — the scheme TableInterpolator uses,
+/// for other tabulated responses (the bit's response surface). `grids[a]` are the axis values.
+double interpolate_grid(InterpolationScheme scheme, const std::vector<std::span<const double>>& grids,
+                        const double* values, std::span<const GridPosition> pos);
+
 // ---- the table interpolator -----------------------------------------------------------------
 
 /// Counts of what the interpolator had to do (readable after any number of queries).
