@@ -1,0 +1,57 @@
+// scene: bit end to end: the shipped 8.5 in scene writes the summary's figures, the per-ring and
+// per-cutter tables (HDF5 and CSV); `drillsim info` gives a table's account; bad input is exit 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/scenes/scene_factories.hpp"
+#include "cli_runner.hpp"
+#include "core/config.hpp"
+#include "core/hdf5_io.hpp"
+
+using namespace drillsim;
+namespace fs = std::filesystem;
+
+TEST(BitScene, NominalPointWritesSummaryRingAndCutterTables) {
+  const fs::path scene = fs::path(DRILLSIM_SOURCE_DIR) / "configs/scenes/bit_8in_carthage.yaml";
+  const Config root = Config::load(scene, {"operating.wob=[60 kN, 90 kN]"});
+  root.string("scene");
+  auto s = app::make_bit_scene(root);
+  root.finish();
+  app::RunContext ctx;
+  ctx.out_dir = fs::temp_directory_path() / "drillsim_bit_scene_test";
+  ctx.quiet = true;
+  fs::create_directories(ctx.out_dir);
+  Summary summary;
+  s->run(ctx, summary);
+  for (const char* k : {"rop_m_per_h", "tob_N_m", "mse_rotary_Pa", "mse_teale_Pa", "ring_rop_cv", "imbalance_fraction",
+                        "uncovered_rings", "wob_N", "rpm", "bhp_Pa", "bit_radius_m", "settled_rop_m_per_h",
+                        "settled_ring_rop_cv", "overloaded_cutters", "clamped_queries", "low_speed_queries",
+                        "loaded_points_per_second"})
+    EXPECT_TRUE(summary.has(k)) << k;
+  EXPECT_DOUBLE_EQ(summary.number("wob_N"), 60e3);  // the first point is the nominal one
+  EXPECT_DOUBLE_EQ(summary.number("rpm"), 120.0);
+  const double A = 3.14159265358979 * std::pow(summary.number("bit_radius_m"), 2);
+  const double teale = 60e3 / A + 2 * 3.14159265358979 * 2.0 * summary.number("tob_N_m") /
+                                      (A * summary.number("rop_m_per_h") / 3600);
+  EXPECT_NEAR(summary.number("mse_teale_Pa"), teale, 1e-6 * teale);
+  h5::Reader r(ctx.out_dir / "results.h5");
+  EXPECT_EQ(r.read("/layouts/pdc_8.5in_6blade/sweep/wob_N").size(), 2u);
+  EXPECT_EQ(r.read("/layouts/pdc_8.5in_6blade/rings/rop_m_per_h").size(), 150u);
+  EXPECT_EQ(r.read("/layouts/pdc_8.5in_6blade/cutters/settled_force_N").size(), 42u);
+  for (const char* f : {"rings_pdc_8.5in_6blade.csv", "cutters_pdc_8.5in_6blade.csv", "sweep_pdc_8.5in_6blade.csv",
+                        "layouts.csv"})
+    EXPECT_TRUE(fs::exists(ctx.out_dir / f)) << f;
+  fs::remove_all(ctx.out_dir);
+}
+
+TEST(BitScene, InfoGivesTheTablesAccountAndBadScenesAreExitTwo) {
+  const std::string src = DRILLSIM_SOURCE_DIR;
+  const auto info = drillsim::testing::run_drillsim("info " + src + "/tables/synthetic_carthage.h5");
+  EXPECT_EQ(info.exit_code, 0) << info.output;
+  for (const char* k : {"surrogate table", "force_N_per_m", "bhp_Pa", "cases: 864", "consistency: ok", "NOT DEM"})
+    EXPECT_NE(info.output.find(k), std::string::npos) << k << "\n" << info.output;
+  const auto bad = drillsim::testing::run_drillsim("validate " + src + "/configs/scenes/bit_8in_carthage.yaml --set model.rings=lots");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("model.rings"), std::string::npos) << bad.output;
+}
