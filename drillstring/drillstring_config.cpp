@@ -102,7 +102,13 @@ DrillSetup read_drill_setup(const Config& scene) {
     const Config v = scene.child("vard");
     s.vard.active = v.boolean("active", true);
     s.vard.frequency = v.quantity("frequency", Quantity::Frequency, std::nullopt, Bounds::positive());
-    s.vard.amplitude = v.quantity("amplitude", Quantity::Force, std::nullopt, Bounds::non_negative());
+    // the force amplitude A, or P with A = P × static WOB (the design's WOB_static (1 + P sin 2πft))
+    if (v.has("amplitude") == v.has("amplitude_fraction"))
+      v.fail(v.has("amplitude") ? "amplitude_fraction" : "amplitude", "give exactly one of amplitude and amplitude_fraction");
+    if (v.has("amplitude"))
+      s.vard.amplitude = v.quantity("amplitude", Quantity::Force, std::nullopt, Bounds::non_negative());
+    else
+      s.vard.amplitude = v.number("amplitude_fraction", std::nullopt, Bounds::non_negative()) * s.top_axial.wob;
     s.vard.ramp_time = v.quantity("ramp_time", Quantity::Time, 0.0, Bounds::non_negative());
     if (s.vard.active && s.string.vard_section() < 0)
       v.fail("active", "the drillstring has no section of kind 'vard' to drive");

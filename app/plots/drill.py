@@ -24,6 +24,31 @@ def spectrum(t, x):
     return np.fft.rfftfreq(len(x), dt), X
 
 
+PERIOD = [0.0]  # the tool period, s (bins span whole periods so that their means do not beat)
+
+
+def draw(ax, t, y, color, label=None, lw=0.8, bins=500):
+    """A line, or for a long oscillating record its min-max envelope per bin with the bin mean,
+    which reads better than a solid band of thousands of cycles."""
+    if len(t) <= 4 * bins:
+        ax.plot(t, y, color=color, lw=lw, label=label)
+        return
+    width = (t[-1] - t[0]) / bins
+    if PERIOD[0] > 0:
+        width = max(1, np.ceil(width / PERIOD[0])) * PERIOD[0]
+    bins = max(1, int(np.floor((t[-1] - t[0]) / width)))
+    edges = t[0] + width * np.arange(bins + 1)
+    idx = np.clip(np.searchsorted(edges, t, side="right") - 1, 0, bins - 1)
+    lo = np.full(bins, np.inf)
+    hi = np.full(bins, -np.inf)
+    np.minimum.at(lo, idx, y)
+    np.maximum.at(hi, idx, y)
+    mean = np.bincount(idx, weights=y, minlength=bins) / np.maximum(np.bincount(idx, minlength=bins), 1)
+    mid = 0.5 * (edges[1:] + edges[:-1])
+    ax.fill_between(mid, lo, hi, color=color, alpha=0.35, lw=0, label=(label + " (min-max)") if label else None)
+    ax.plot(mid, mean, color=color, lw=lw, label=(label + " (mean)") if label else None)
+
+
 def main(out):
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
@@ -32,6 +57,7 @@ def main(out):
     t = g["time_s"][:]
     steady = float(g.attrs.get("steady_after_s", 0.0))
     f_vard = float(g.attrs.get("vard_frequency_Hz", 0.0))
+    PERIOD[0] = 1.0 / f_vard if f_vard > 0 else 0.0
     ch = [
         ("WOB (kN)", g["wob_N"][:] / 1e3),
         ("bit speed (rpm)", g["bit_speed_rad_per_s"][:] * RPM),
@@ -51,7 +77,10 @@ def main(out):
     for i, (label, y) in enumerate(ch):
         for j, m in enumerate([slice(None), z]):
             ax = axes[i, j]
-            ax.plot(t[m], y[m], color=colors[i], lw=0.7 if j == 0 else 1.2)
+            if j == 0:
+                draw(ax, t, y, colors[i])
+            else:
+                ax.plot(t[m], y[m], color=colors[i], lw=1.2)
             ax.grid(alpha=0.3)
             if j == 0:
                 ax.set_ylabel(label)
@@ -61,7 +90,7 @@ def main(out):
             for k, te in zip(ev_k, ev_t):
                 if k == "lift_off":
                     axes[0, 0].axvline(te, color="k", lw=0.3, alpha=0.4)
-    axes[0, 0].set_title("whole run (grey: transient, not in the figures)")
+    axes[0, 0].set_title("whole run: envelope and mean (grey: transient, not in the figures)")
     axes[0, 1].set_title(f"last {zoom:.3g} s")
     axes[-1, 0].set_xlabel("time (s)")
     axes[-1, 1].set_xlabel("time (s)")
@@ -93,15 +122,14 @@ def main(out):
 
     # --- bit and hole: position, penetration, surface vs bit speed
     fig, axes = plt.subplots(3, 1, figsize=(10, 7), sharex=True)
-    axes[0].plot(t, g["bit_position_m"][:] * 1e3, label="bit", lw=0.8)
-    axes[0].plot(t, g["hole_bottom_m"][:] * 1e3, label="hole bottom", lw=0.8)
-    axes[0].set_ylabel("position (mm, down)")
-    axes[0].legend()
-    axes[1].plot(t, g["penetration_m"][:] * 1e6, lw=0.6, color="tab:purple")
+    axes[0].plot(t, g["hole_bottom_m"][:] * 1e3, label="hole bottom (drilled depth)", lw=1.0, color="tab:brown")
+    axes[0].set_ylabel("hole bottom (mm)")
+    axes[0].legend(loc="upper left")
+    draw(axes[1], t, g["penetration_m"][:] * 1e6, "tab:purple")
     axes[1].axhline(0, color="k", lw=0.5)
-    axes[1].set_ylabel("bit into rock (µm)")
-    axes[2].plot(t, g["surface_speed_rad_per_s"][:] * RPM, label="surface", lw=0.8)
-    axes[2].plot(t, g["bit_speed_rad_per_s"][:] * RPM, label="bit", lw=0.6)
+    axes[1].set_ylabel("bit into rock (µm)\n(< 0: off bottom)")
+    draw(axes[2], t, g["surface_speed_rad_per_s"][:] * RPM, "tab:blue", label="surface")
+    draw(axes[2], t, g["bit_speed_rad_per_s"][:] * RPM, "tab:green", label="bit")
     axes[2].set_ylabel("speed (rpm)")
     axes[2].set_xlabel("time (s)")
     axes[2].legend()

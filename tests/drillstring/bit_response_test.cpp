@@ -3,7 +3,10 @@
 
 #include <cmath>
 
+#include <filesystem>
+
 #include "core/error.hpp"
+#include "core/hdf5_io.hpp"
 #include "drillstring/bit_contact.hpp"
 #include "drillstring/detournay_bit.hpp"
 #include "drillstring/response_surface_bit.hpp"
@@ -88,4 +91,22 @@ TEST(ResponseSurfaceBit, RejectsABadTable) {
   t.bhp = {0};
   t.rop = t.tob = {0, 0, 0};
   EXPECT_THROW(t.validate(), InputError);
+}
+
+TEST(ResponseSurfaceBit, ReadsTheFileLayoutTheBitModelWrites) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / "drillstring_response_surface_test.h5";
+  {
+    h5::Writer w(file);
+    w.write("/axes/wob_N", {0.0, 50e3, 100e3});
+    w.write("/axes/omega_rad_per_s", {1.0, 20.0});
+    w.write("/axes/bhp_Pa", {0.0});
+    w.write("/rop_m_per_s", {0, 0, 1e-3, 2e-2, 2e-3, 4e-2}, {3, 2, 1});
+    w.write("/tob_N_m", {0, 0, 2e3, 2e3, 4e3, 4e3}, {3, 2, 1});
+    w.commit();
+  }
+  const ResponseSurfaceBit bit(read_response_surface(file), false);
+  EXPECT_NEAR(bit.rop(75e3, 20.0, 0.0), 3e-2, 1e-12);
+  EXPECT_NEAR(bit.tob(75e3, 10.0, 0.0), 3e3, 1e-9);
+  fs::remove(file);
 }
