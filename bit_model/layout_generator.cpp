@@ -37,18 +37,46 @@ BitLayout generate_layout(const LayoutGeneratorParams& p) {
   BitLayout layout;
   layout.name = p.name;
   layout.bit_radius = p.bit_radius;
+  // Positions go to the blades in turn; near the axis, where the blades converge, a blade whose
+  // cutter would stand in the pocket of one already placed (centres closer than 0.55 T on the
+  // face) is skipped for the next one, so the cone is carried by fewer blades, as on real bits.
+  auto blade_angle = [&](int b) {
+    return p.blade_angles.empty() ? 2.0 * std::numbers::pi * b / p.blades : p.blade_angles[static_cast<std::size_t>(b)];
+  };
+  int next_blade = 0;
   for (int i = 0; i < n; ++i) {
-    CutterDef c;
-    const int b = i % p.blades;
-    const double blade_angle = p.blade_angles.empty() ? 2.0 * std::numbers::pi * b / p.blades : p.blade_angles[static_cast<std::size_t>(b)];
-    c.radius = n > 1 ? r0 + dr * i : r0;
-    c.angle = blade_angle + p.blade_curvature * c.radius;
-    c.diameter = p.cutter_diameter;
-    c.side_rake = p.side_rake;
-    c.back_rake = p.back_rake;
-    c.blade = b + 1;
-    c.exposure = p.exposure;
-    layout.cutters.push_back(c);
+    const double r = n > 1 ? r0 + dr * i : r0;
+    bool placed = false;
+    for (int tries = 0; tries < p.blades && !placed; ++tries) {
+      const int b = (next_blade + tries) % p.blades;
+      const double angle = blade_angle(b) + p.blade_curvature * r;
+      bool clear = true;
+      for (const auto& o : layout.cutters) {
+        const double dx = r * std::cos(angle) - o.radius * std::cos(o.angle);
+        const double dy = r * std::sin(angle) - o.radius * std::sin(o.angle);
+        if (std::hypot(dx, dy) < 0.55 * p.cutter_diameter) {
+          clear = false;
+          break;
+        }
+      }
+      if (!clear) continue;
+      CutterDef c;
+      c.radius = r;
+      c.angle = angle;
+      c.diameter = p.cutter_diameter;
+      c.side_rake = p.side_rake;
+      c.back_rake = p.back_rake;
+      c.blade = b + 1;
+      c.exposure = p.exposure;
+      layout.cutters.push_back(c);
+      next_blade = b + 1;
+      placed = true;
+    }
+    if (!placed) {
+      throw InputError(fmt::format("layout generator '{}': no blade has room for a cutter at r = {:.3g} mm (profile "
+                                   "spacing {:.3g} mm is too fine for {} blades of {:.3g} mm cutters)",
+                                   p.name, r * 1e3, dr * 1e3, p.blades, p.cutter_diameter * 1e3));
+    }
   }
   layout.name_cutters();
   layout.validate(fmt::format("layout generator '{}'", p.name));

@@ -5,6 +5,8 @@
 #include <numeric>
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 namespace drillsim::bit {
 
@@ -53,10 +55,16 @@ SettleResult settle_forces(BitModel& model, const OperatingPoint& op, std::vecto
 
   std::vector<double> q, q_trial, x = start, y(M);
   std::vector<std::vector<double>> J;
-  Eigen::MatrixXd G(M, M);
-  Eigen::VectorXd g(M), u(M);
+  // G = S − c u uᵀ with S = Jᵀ A J sparse (cutters interact only through shared rings) and the
+  // centring a rank-one term: solves use a sparse Cholesky of S and Sherman–Morrison.
+  using Sparse = Eigen::SparseMatrix<double>;
+  Sparse S(static_cast<Eigen::Index>(M), static_cast<Eigen::Index>(M));
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd g(M), u(M), Sdiag(M);
+  const double c = 1.0 / sum_a;
   double mu = 1e-3;  // Levenberg–Marquardt damping, relative to each cutter's own curvature
   model.depth_per_rev(op, x, q, &J);
+    ++r.evaluations;
   double phi = objective_with(a, q);
   r.objective_start = phi;
   const double phi_floor = 1e-24 * std::max(phi, 1e-300);
@@ -70,84 +78,131 @@ SettleResult settle_forces(BitModel& model, const OperatingPoint& op, std::vecto
     double qbar = 0;
     for (std::size_t k = 0; k < K; ++k) qbar += a[k] * q[k];
     qbar /= sum_a;
-    G.setZero();
     g.setZero();
     u.setZero();
+    trip.clear();
     for (std::size_t k = 0; k < K; ++k) {
       if (a[k] == 0) continue;
       const auto& mem = members[k];
-      for (std::size_t s = 0; s < mem.size(); ++s) {
-        const std::size_t ps = sweeps[mem[s].first].cutter;
-        const double js = J[mem[s].first][mem[s].second];
+      for (std::size_t s1 = 0; s1 < mem.size(); ++s1) {
+        const auto ps = static_cast<Eigen::Index>(sweeps[mem[s1].first].cutter);
+        const double js = J[mem[s1].first][mem[s1].second];
         g[ps] += a[k] * (q[k] - qbar) * js;
         u[ps] += a[k] * js;
         for (std::size_t t = 0; t < mem.size(); ++t) {
-          const std::size_t pt = sweeps[mem[t].first].cutter;
-          G(ps, pt) += a[k] * js * J[mem[t].first][mem[t].second];
+          const auto pt = static_cast<Eigen::Index>(sweeps[mem[t].first].cutter);
+          trip.emplace_back(ps, pt, a[k] * js * J[mem[t].first][mem[t].second]);
         }
       }
     }
-    G.noalias() -= u * u.transpose() / sum_a;
-    const double diag_max = std::max(G.diagonal().maxCoeff(), 1e-300);
+    S.setFromTriplets(trip.begin(), trip.end());  // duplicates are summed
+    Sdiag = S.diagonal();
+    // Curvature of G per cutter (its diagonal) scales the damping.
+    const Eigen::VectorXd Gdiag = Sdiag - c * u.cwiseProduct(u);
+    const double diag_max = std::max(Gdiag.maxCoeff(), 1e-300);
 
     bool accepted = false;
     while (!accepted) {
       // ---- active-set solve of the quadratic model over Σp = 0, x + p ≥ 0 --------------------
       Eigen::VectorXd p = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(M));
+      Eigen::VectorXd damp(static_cast<Eigen::Index>(M));
+      for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(M); ++i) damp[i] = mu * (std::max(Gdiag[i], 0.0) + 1e-9 * diag_max);
       std::vector<char> free(M);
       for (std::size_t i = 0; i < M; ++i) free[i] = x[i] > 0 ? 1 : 0;
+      std::vector<Eigen::Index> slot(M);
       for (std::size_t inner = 0; inner < 4 * M + 10; ++inner) {
+        ++r.active_set_steps;
         std::vector<std::size_t> idx;
-        for (std::size_t i = 0; i < M; ++i)
-          if (free[i]) idx.push_back(i);
-        Eigen::VectorXd damp(static_cast<Eigen::Index>(M));
         for (std::size_t i = 0; i < M; ++i) {
-          damp[static_cast<Eigen::Index>(i)] = mu * (G(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) + 1e-9 * diag_max);
+          slot[i] = free[i] ? static_cast<Eigen::Index>(idx.size()) : -1;
+          if (free[i]) idx.push_back(i);
         }
-        const Eigen::VectorXd grad = g + G * p + damp.cwiseProduct(p);
+        // grad of the model at p: g + G p + D p, with G p = S p − c u (uᵀ p).
+        const Eigen::VectorXd grad = g + S * p - c * u * u.dot(p) + damp.cwiseProduct(p);
         const auto nW = static_cast<Eigen::Index>(idx.size());
-        Eigen::MatrixXd H(nW, nW);
-        Eigen::VectorXd rhs(nW);
-        for (Eigen::Index i = 0; i < nW; ++i) {
-          rhs[i] = -grad[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(i)])];
-          for (Eigen::Index j = 0; j < nW; ++j) {
-            H(i, j) = G(static_cast<Eigen::Index>(idx[static_cast<std::size_t>(i)]),
-                        static_cast<Eigen::Index>(idx[static_cast<std::size_t>(j)]));
+        // B = S_WW + D_WW (sparse, positive definite); Ĝ = B − c u_W u_Wᵀ.
+        std::vector<Eigen::Triplet<double>> sub;
+        sub.reserve(static_cast<std::size_t>(S.nonZeros()));
+        for (Eigen::Index col = 0; col < S.outerSize(); ++col) {
+          if (slot[static_cast<std::size_t>(col)] < 0) continue;
+          for (Sparse::InnerIterator it(S, col); it; ++it) {
+            const Eigen::Index row = slot[static_cast<std::size_t>(it.row())];
+            if (row >= 0) sub.emplace_back(row, slot[static_cast<std::size_t>(col)], it.value());
           }
-          H(i, i) += damp[static_cast<Eigen::Index>(idx[static_cast<std::size_t>(i)])];
         }
-        const Eigen::LLT<Eigen::MatrixXd> llt(H);
-        const Eigen::VectorXd x1 = llt.solve(rhs);
-        const Eigen::VectorXd y1 = llt.solve(Eigen::VectorXd::Ones(nW));
-        const double nu = x1.sum() / y1.sum();
+        Eigen::VectorXd rhs(nW), uW(nW);
+        for (Eigen::Index i = 0; i < nW; ++i) {
+          const auto full = static_cast<Eigen::Index>(idx[static_cast<std::size_t>(i)]);
+          sub.emplace_back(i, i, damp[full]);
+          rhs[i] = -grad[full];
+          uW[i] = u[full];
+        }
+        Sparse B(nW, nW);
+        B.setFromTriplets(sub.begin(), sub.end());
+        const Eigen::SimplicialLDLT<Sparse> ldlt(B);
+        const Eigen::VectorXd Bu = ldlt.solve(uW);
+        const double denom = 1.0 - c * uW.dot(Bu);
+        auto solve = [&](const Eigen::VectorXd& r0) {  // Ĝ⁻¹ r by Sherman–Morrison
+          const Eigen::VectorXd Br = ldlt.solve(r0);
+          return Eigen::VectorXd(Br + (c * uW.dot(Br) / denom) * Bu);
+        };
+        const Eigen::VectorXd x1 = solve(rhs);
+        const Eigen::VectorXd y1 = solve(Eigen::VectorXd::Ones(nW));
+        // Σ s = −Σ p: the step also restores the sum where a block step left it off.
+        const double psum = p.sum();
+        const double nu = (x1.sum() + psum) / y1.sum();
         const Eigen::VectorXd s = x1 - nu * y1;
         const double smax = nW > 0 ? s.cwiseAbs().maxCoeff() : 0.0;
-        if (smax <= 1e-13 * W) {
-          // Stationary on the free set: free the fixed cutter that most wants force, if any.
-          std::size_t best = M;
+        if (smax <= 1e-13 * W && std::abs(psum) <= 1e-13 * W) {
+          // Stationary on the free set: free the fixed cutters that want force (negative
+          // multiplier λ_i = ∂m/∂p_i + ν): all of them in the first passes, else the strongest.
+          std::size_t best = M, released = 0;
           double best_lambda = -1e-12 * std::abs(nu) - 1e-300;
+          const double threshold = best_lambda;
           for (std::size_t i = 0; i < M; ++i) {
             if (free[i]) continue;
             const double lambda = grad[static_cast<Eigen::Index>(i)] + nu;
+            if (inner < 12 && lambda < threshold) {
+              free[i] = 1;
+              ++released;
+            }
             if (lambda < best_lambda) {
               best_lambda = lambda;
               best = i;
             }
           }
+          if (released > 0) continue;
           if (best == M) break;
           free[best] = 1;
           continue;
         }
+        if (inner < 12) {
+          // Block step (first few passes): every cutter the full step would drive negative is
+          // fixed at zero at once; the next solve puts the sum right. Many cutters leave the
+          // free set together this way instead of one per solve.
+          for (Eigen::Index i = 0; i < nW; ++i) {
+            const std::size_t ci = idx[static_cast<std::size_t>(i)];
+            const auto e = static_cast<Eigen::Index>(ci);
+            if (x[ci] + p[e] + s[i] < 0) {
+              p[e] = -x[ci];
+              free[ci] = 0;
+            } else {
+              p[e] += s[i];
+            }
+          }
+          continue;
+        }
+        // Then classic steps: move until the first bound, fix that cutter (cannot cycle).
         double alpha = 1.0;
         std::size_t blocking = M;
         for (Eigen::Index i = 0; i < nW; ++i) {
-          const std::size_t c = idx[static_cast<std::size_t>(i)];
+          const std::size_t ci = idx[static_cast<std::size_t>(i)];
           if (s[i] < 0) {
-            const double room = x[c] + p[static_cast<Eigen::Index>(c)];
+            const double room = x[ci] + p[static_cast<Eigen::Index>(ci)];
             const double ai = room / -s[i];
             if (ai < alpha) {
               alpha = ai;
-              blocking = c;
+              blocking = ci;
             }
           }
         }
@@ -172,6 +227,7 @@ SettleResult settle_forces(BitModel& model, const OperatingPoint& op, std::vecto
       const double sum = std::accumulate(y.begin(), y.end(), 0.0);
       for (auto& v : y) v *= W / sum;  // keep Σ F = W exactly despite rounding
       model.depth_per_rev(op, y, q_trial, nullptr);
+      ++r.evaluations;
       const double phi_trial = objective_with(a, q_trial);
       if (phi_trial < phi) {
         const double drop = phi - phi_trial;
@@ -190,6 +246,7 @@ SettleResult settle_forces(BitModel& model, const OperatingPoint& op, std::vecto
     }
     if (r.converged) break;
     model.depth_per_rev(op, x, q, &J);
+    ++r.evaluations;
   }
   r.forces = x;
   r.objective = phi;

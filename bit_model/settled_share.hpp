@@ -36,6 +36,8 @@ struct SettleResult {
   int iterations = 0;
   bool converged = false;
   std::size_t cutters_unloaded = 0;  // cutters the settled share leaves without force
+  std::size_t active_set_steps = 0;  // equality-constrained solves in all
+  std::size_t evaluations = 0;       // ring-depth evaluations (with or without Jacobian)
 };
 
 /// Ring-ROP equalisation objective Φ for the ring depths q (m per revolution).

@@ -89,7 +89,8 @@ TEST(LayoutGenerator, SpiralPlacementCoversTheFaceWithOverlapAndReachesTheGauge)
   p.profile_spacing = 3e-3;
   const BitLayout b = generate_layout(p);
   EXPECT_NEAR(b.cutters.back().radius + 8e-3, p.bit_radius, 1e-12);
-  for (std::size_t i = 0; i < b.cutters.size(); ++i) EXPECT_EQ(b.cutters[i].blade, static_cast<int>(i % 6) + 1);
+  // Away from the cone the positions go to the blades in turn.
+  for (std::size_t i = 12; i < b.cutters.size(); ++i) EXPECT_EQ(b.cutters[i].blade % 6, (b.cutters[i - 1].blade + 1) % 6);
   const RingGeometry g = build_ring_geometry(b, 400);
   EXPECT_EQ(g.uncovered_rings(), 0u);
   EXPECT_THROW(
