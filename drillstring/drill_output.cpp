@@ -84,6 +84,8 @@ void fill_drill_summary(Summary& sm, const DrillModel& model, const DrillResult&
   sm.set("simulated_s", r.simulated_time);
   sm.set("ode_wall_s", r.wall_seconds);
   sm.set("realtime_factor", f.realtime_factor);
+  sm.set("ode_cpu_s", r.cpu_seconds);
+  sm.set("realtime_factor_cpu", r.cpu_seconds > 0 ? r.simulated_time / r.cpu_seconds : 0.0);
   sm.set("steady_rop_at_start_m_per_h", model.steady_rop() * 3600.0);
   sm.set("initial_hook_load_N", model.initial_hook_load());
   sm.set("string_buoyed_weight_N", model.chain().total_buoyed_weight());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -159,6 +160,7 @@ DrillResult simulate(const DrillModel& model, bool show_progress) {
   std::unique_ptr<Progress> progress;
   if (show_progress) progress = std::make_unique<Progress>("drillstring", setup.duration, "s simulated");
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   double t = 0.0;
   for (long k = 1; k <= n_out; ++k) {
     const double tout = k == n_out ? setup.duration : k * setup.output_interval;
@@ -187,6 +189,7 @@ DrillResult simulate(const DrillModel& model, bool show_progress) {
     if (progress && k % 200 == 0) progress->update(t);
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   if (progress) progress->finish();
   result.simulated_time = t;
 

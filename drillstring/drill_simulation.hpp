@@ -51,6 +51,7 @@ struct DrillResult {
   EnergyBalance energy;
   double simulated_time = 0;  // s
   double wall_seconds = 0;    // s, the integration alone
+  double cpu_seconds = 0;     // s, processor time of the integration (unaffected by other load)
   long clamped_bit_queries = 0;
 };
 

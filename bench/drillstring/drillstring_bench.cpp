@@ -26,15 +26,17 @@ void run_field(benchmark::State& state, const std::vector<std::string>& override
   const auto bit = make_bit(read_bit_spec(root.child_or_empty("bit"), setup.string));
   root.finish();
   const DrillModel model(setup, *bit);
-  double sim = 0, wall = 0, steps = 0;
+  double sim = 0, wall = 0, cpu = 0, steps = 0;
   for (auto _ : state) {
     const DrillResult r = simulate(model);
     sim += r.simulated_time;
     wall += r.wall_seconds;
+    cpu += r.cpu_seconds;
     steps += r.stats.steps;
     benchmark::DoNotOptimize(r.series.wob.back());
   }
   state.counters["realtime_factor"] = sim / wall;
+  state.counters["realtime_factor_cpu"] = sim / cpu;
   state.counters["steps_per_sim_s"] = steps / sim;
   state.counters["nodes"] = model.chain().nodes();
   state.counters["wall_ms_per_sim_s_per_node"] = 1e3 * wall / sim / model.chain().nodes();

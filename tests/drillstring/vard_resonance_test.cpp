@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "drill_test_support.hpp"
 #include "drillstring/drill_figures.hpp"
 #include "drillstring/drill_simulation.hpp"
@@ -37,6 +39,8 @@ TEST(VardResonance, TransmissibilityPeaksNearAStringResonance) {
     ts.push_back(transmissibility(x * f1));
   }
   const auto peak = std::max_element(ts.begin(), ts.end()) - ts.begin();
+  RecordProperty("modes_Hz", fmt::format("{:.1f} {:.1f} {:.1f}", modes[0], modes[1], modes.size() > 2 ? modes[2] : 0.0));
+  RecordProperty("peak_Hz", fmt::format("{:.1f} (transmissibility {:.2f}; ends {:.2f}, {:.2f})", fs[peak], ts[peak], ts.front(), ts.back()));
   EXPECT_GT(peak, 0);
   EXPECT_LT(peak, static_cast<long>(ts.size()) - 1) << "the peak is inside the sweep";
   EXPECT_NEAR(fs[peak] / f1, 1.0, 0.06) << "peak at " << fs[peak] << " Hz, first mode " << f1 << " Hz";
