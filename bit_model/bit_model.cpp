@@ -140,7 +140,13 @@ void BitModel::evaluate(const OperatingPoint& op, std::span<const double> forces
     s.counts.clamped_speed_queries += tab.high_speed_rings(first, last);
     if (tab.bhp_clamped()) s.counts.clamped_bhp_queries += n;
     const double f = sw.share * forces[sw.cutter] / sw.width;
-    const ForceBasis b = tab.force_basis(f, n, s.counts);
+    ForceBasis b;
+    try {
+      b = tab.force_basis(f, n, s.counts);
+    } catch (const SimulationError& err) {
+      throw SimulationError(fmt::format("bit model: cutter {} ('{}') at WOB {:.4g} N: {}", sw.cutter + 1,
+                                        layout_.cutters[sw.cutter].name, op.wob, err.what()));
+    }
     double H = 0.0, dmax = 0.0, dsum = 0.0, osum = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t k = first + j;

@@ -55,3 +55,18 @@ TEST(BitScene, InfoGivesTheTablesAccountAndBadScenesAreExitTwo) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("model.rings"), std::string::npos) << bad.output;
 }
+
+TEST(SyntheticTableScene, TheShippedTableIsWhatItsSceneMakes) {
+  // tables/synthetic_carthage.h5 must be reproducible from tables/synthetic_carthage.yaml.
+  const fs::path src = DRILLSIM_SOURCE_DIR;
+  const fs::path out = fs::temp_directory_path() / "drillsim_synthetic_table_test";
+  const auto r = drillsim::testing::run_drillsim("run " + (src / "tables/synthetic_carthage.yaml").string() +
+                                                 " --quiet --no-plots --out " + out.string() +
+                                                 " --set output=" + (out / "t.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  h5::Reader fresh(out / "t.h5"), shipped(src / "tables/synthetic_carthage.h5");
+  EXPECT_EQ(fresh.attribute_string("/", "recipe_hash"), shipped.attribute_string("/", "recipe_hash"));
+  for (const char* d : {"/mean_cut_depth_m", "/mean_horizontal_force_N_per_m", "/axes/force_N_per_m"})
+    EXPECT_EQ(fresh.read(d), shipped.read(d)) << d;
+  fs::remove_all(out);
+}

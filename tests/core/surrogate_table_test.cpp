@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/grid_config.hpp"
 #include "core/hash.hpp"
 #include "core/hdf5_io.hpp"
 #include "core/surrogate_table.hpp"
@@ -384,4 +386,20 @@ TEST(SyntheticTable, FollowsItsStatedLinearLawAndRecordsItInTheRecipe) {
   EXPECT_NEAR(v.horizontal_force_N_per_m, 4e5 / 0.75, 1e-6);              // h = ε d = F / ζ
   EXPECT_NE(t.recipe.find("zeta: 0.75"), std::string::npos) << t.recipe;
   EXPECT_NE(t.recipe.find("kind: synthetic"), std::string::npos);
+}
+
+TEST(GridConfig, ListsAndLinearOrLogRanges) {
+  const Config c = Config::parse(
+      "a: [1 kN, 2 kN, 5 kN]\nb: {from: 10 kN/m, to: 1000 kN/m, points: 3, spacing: log}\n"
+      "c: {from: 0 rpm, to: 120 rpm, points: 5}\nd: [3, 2]\ne: {from: 2, to: 1, points: 3}\n",
+      "g.yaml");
+  EXPECT_EQ(read_grid(c, "a", Quantity::Force), (std::vector<double>{1e3, 2e3, 5e3}));
+  const auto b = read_grid(c, "b", Quantity::ForcePerLength);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_NEAR(b[1], 1e5, 1e-6);
+  const auto rpm = read_grid(c, "c", Quantity::AngularSpeed, {}, 2 * 3.141592653589793 / 60);
+  EXPECT_NEAR(rpm[4], 120 * 2 * 3.141592653589793 / 60, 1e-12);
+  EXPECT_THROW(read_grid(c, "d", Quantity::Dimensionless), InputError);
+  EXPECT_NO_THROW(read_grid(c, "d", Quantity::Dimensionless, {}, 1.0, true));
+  EXPECT_THROW(read_grid(c, "e", Quantity::Dimensionless), InputError);
 }
