@@ -14,4 +14,4 @@ loading:
   local_damping: 0.7
   platen_stiffness_factor: 10
   platen_friction: 0
-  post_peak_fraction: 0.7
+  post_peak_fraction: 0.6

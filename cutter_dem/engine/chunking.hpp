@@ -18,3 +18,20 @@ inline double ordered_sum(const std::vector<double>& partial, std::size_t chunks
 }
 
 }  // namespace drillsim::dem
+
+namespace drillsim::dem {
+
+/// Runs f(0..n-1), spread over the OpenMP threads when `parallel` (static schedule), else on the
+/// calling thread with no OpenMP call at all (a parallel region costs microseconds, which
+/// dominates small worlds, and far more on an oversubscribed machine).
+template <class F>
+void parallel_for(std::size_t n, bool parallel, F&& f) {
+  if (parallel) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) f(i);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+  }
+}
+
+}  // namespace drillsim::dem

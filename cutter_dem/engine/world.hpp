@@ -41,6 +41,9 @@ struct WorldSettings {
   double domain_min_x = 0, domain_min_y = 0, domain_max_x = 0, domain_max_y = 0;
   // A step moving any particle by more than this fraction of the smallest radius is divergence.
   double divergence_fraction = 0.5;
+  // Threads only pay off for large worlds: below this many particles every stage runs on the
+  // calling thread (same results: the work is split into the same blocks and chunks either way).
+  std::size_t min_parallel_particles = 4096;
 };
 
 /// Wall-clock time spent in each stage of `step()`.
@@ -182,6 +185,7 @@ class World {
   double time_ = 0.0, dt_ = 0.0, dt_critical_ = 0.0;
   long steps_ = 0;
   bool prepared_ = false;
+  bool parallel_ = false;  // settings_.min_parallel_particles reached
 
   std::vector<BrokenBond> broken_;
   mutable EnergyAccount energy_;  // accumulated terms; stored terms filled by energy()

@@ -88,38 +88,33 @@ void World::contacts_kernel() {
   const ContactModel m = contact_;
   const double dt = dt_, gx = settings_.gravity_x, gy = settings_.gravity_y;
   Particles& P = p_;
-#pragma omp parallel
-  {
-#pragma omp for schedule(static)
-    for (std::size_t blk = 0; blk < nblock; ++blk) {
-      for (std::size_t k = block_start_[blk]; k < block_start_[blk + 1]; ++k) {
-        P.fx[k] = P.mass[k] * gx + P.fext_x[k];
-        P.fy[k] = P.mass[k] * gy + P.fext_y[k];
-        P.torque[k] = 0.0;
-      }
-      double slip = 0.0, dash = 0.0;
-      for (std::size_t q = block_pair_start_[blk]; q < block_pair_start_[blk + 1]; ++q) {
-        const std::uint32_t i = pi_[q], j = pj_[q];
-        const PairForce f = contact_pair(P, i, j, pshear_[q], m, dt);
-        P.fx[i] += f.fx; P.fy[i] += f.fy; P.torque[i] += P.radius[i] * f.shear;
-        P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += P.radius[j] * f.shear;
-        if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
-      }
-      chunk_a_[blk] = slip; chunk_b_[blk] = dash;
+  parallel_for(nblock, parallel_, [&](std::size_t blk) {
+    for (std::size_t k = block_start_[blk]; k < block_start_[blk + 1]; ++k) {
+      P.fx[k] = P.mass[k] * gx + P.fext_x[k];
+      P.fy[k] = P.mass[k] * gy + P.fext_y[k];
+      P.torque[k] = 0.0;
     }
-#pragma omp for schedule(static)
-    for (std::size_t ch = 0; ch < ncc; ++ch) {
-      double slip = 0.0, dash = 0.0;
-      const std::size_t end = std::min(ncross, (ch + 1) * kChunk);
-      for (std::size_t c = ch * kChunk; c < end; ++c) {
-        const std::size_t q = cross_pair_start_ + c;
-        const PairForce f = contact_pair(P, pi_[q], pj_[q], pshear_[q], m, dt);
-        pfx_[c] = f.fx; pfy_[c] = f.fy; pfs_[c] = f.shear;
-        if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
-      }
-      chunk_a_[nblock + ch] = slip; chunk_b_[nblock + ch] = dash;
+    double slip = 0.0, dash = 0.0;
+    for (std::size_t q = block_pair_start_[blk]; q < block_pair_start_[blk + 1]; ++q) {
+      const std::uint32_t i = pi_[q], j = pj_[q];
+      const PairForce f = contact_pair(P, i, j, pshear_[q], m, dt);
+      P.fx[i] += f.fx; P.fy[i] += f.fy; P.torque[i] += P.radius[i] * f.shear;
+      P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += P.radius[j] * f.shear;
+      if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
     }
-  }
+    chunk_a_[blk] = slip; chunk_b_[blk] = dash;
+  });
+  parallel_for(ncc, parallel_, [&](std::size_t ch) {
+    double slip = 0.0, dash = 0.0;
+    const std::size_t end = std::min(ncross, (ch + 1) * kChunk);
+    for (std::size_t c = ch * kChunk; c < end; ++c) {
+      const std::size_t q = cross_pair_start_ + c;
+      const PairForce f = contact_pair(P, pi_[q], pj_[q], pshear_[q], m, dt);
+      pfx_[c] = f.fx; pfy_[c] = f.fy; pfs_[c] = f.shear;
+      if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
+    }
+    chunk_a_[nblock + ch] = slip; chunk_b_[nblock + ch] = dash;
+  });
   if (kTrack) {
     energy_.friction += ordered_sum(chunk_a_, nblock + ncc);
     energy_.dashpots += ordered_sum(chunk_b_, nblock + ncc);
@@ -162,21 +157,26 @@ void World::stage_bonds() {
     tj = rj * f.shear - f.moment;
     return 0;
   };
-#pragma omp parallel reduction(+ : broke)
-  {
-#pragma omp for schedule(static)
-    for (std::size_t blk = 0; blk < nblock; ++blk)
-      for (std::size_t b = block_bond_start_[blk]; b < block_bond_start_[blk + 1]; ++b) {
-        double fx, fy, ti, tj;
-        broke += bond(b, fx, fy, ti, tj);
-        const std::uint32_t i = bi_[b], j = bj_[b];
-        P.fx[i] += fx; P.fy[i] += fy; P.torque[i] += ti;
-        P.fx[j] -= fx; P.fy[j] -= fy; P.torque[j] += tj;
-      }
-#pragma omp for schedule(static)
-    for (std::size_t c = 0; c < ncross; ++c)
-      broke += bond(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c]);
-  }
+  const std::size_t nbc = chunk_count(ncross);
+  chunk_n_.assign(nblock + nbc, 0);
+  parallel_for(nblock, parallel_, [&](std::size_t blk) {
+    int n = 0;
+    for (std::size_t b = block_bond_start_[blk]; b < block_bond_start_[blk + 1]; ++b) {
+      double fx, fy, ti, tj;
+      n += bond(b, fx, fy, ti, tj);
+      const std::uint32_t i = bi_[b], j = bj_[b];
+      P.fx[i] += fx; P.fy[i] += fy; P.torque[i] += ti;
+      P.fx[j] -= fx; P.fy[j] -= fy; P.torque[j] += tj;
+    }
+    chunk_n_[blk] = n;
+  });
+  parallel_for(nbc, parallel_, [&](std::size_t ch) {
+    int n = 0;
+    const std::size_t end = std::min(ncross, (ch + 1) * kChunk);
+    for (std::size_t c = ch * kChunk; c < end; ++c) n += bond(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c]);
+    chunk_n_[nblock + ch] = n;
+  });
+  for (int n : chunk_n_) broke += n;
   if (broke > 0) record_broken_bonds();
 }
 
@@ -206,8 +206,7 @@ void World::record_broken_bonds() {
 void World::stage_gather() {
   Particles& P = p_;
   const std::size_t ng = gather_particles_.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t g = 0; g < ng; ++g) {
+  parallel_for(ng, parallel_, [&](std::size_t g) {
     const std::uint32_t k = gather_particles_[g];
     double fx = P.fx[k], fy = P.fy[k], t = P.torque[k];
     const double r = P.radius[k];
@@ -223,7 +222,7 @@ void World::stage_gather() {
       fx += sign * bfx_[b]; fy += sign * bfy_[b]; t += is_j ? btj_[b] : bti_[b];
     }
     P.fx[k] = fx; P.fy[k] = fy; P.torque[k] = t;
-  }
+  });
 }
 
 void World::stage_wall_contacts() {

@@ -32,11 +32,11 @@ void World::integrate_kernel() {
   chunk_a_.assign(nch, 0.0);
   chunk_b_.assign(nch, 0.0);
   chunk_c_.assign(nch, 0.0);
-  double max_v2 = 0.0;
-  long bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_v2) reduction(+ : bad)
-  for (std::size_t ch = 0; ch < nch; ++ch) {
-    double damp = 0.0, grav = 0.0, ext = 0.0;
+  chunk_d_.assign(nch, 0.0);
+  chunk_n_.assign(nch, 0);
+  parallel_for(nch, parallel_, [&](std::size_t ch) {
+    double damp = 0.0, grav = 0.0, ext = 0.0, max_v2 = 0.0;
+    int bad = 0;
     const std::size_t end = std::min(n, (ch + 1) * kChunk);
     for (std::size_t k = ch * kChunk; k < end; ++k) {
       double fx = P.fx[k], fy = P.fy[k], t = P.torque[k];
@@ -61,7 +61,13 @@ void World::integrate_kernel() {
         ext += (P.fext_x[k] * vx + P.fext_y[k] * vy) * dt;
       }
     }
-    chunk_a_[ch] = damp; chunk_b_[ch] = grav; chunk_c_[ch] = ext;
+    chunk_a_[ch] = damp; chunk_b_[ch] = grav; chunk_c_[ch] = ext; chunk_d_[ch] = max_v2; chunk_n_[ch] = bad;
+  });
+  double max_v2 = 0.0;
+  long bad = 0;
+  for (std::size_t ch = 0; ch < nch; ++ch) {
+    max_v2 = std::max(max_v2, chunk_d_[ch]);
+    bad += chunk_n_[ch];
   }
   // No particle has moved further than Σ max|v| Δt since the last rebuild: a bound that needs
   // no reference positions (fewer arrays to stream through every step).

@@ -64,6 +64,7 @@ void World::rebuild() {
   r_max_ = *std::max_element(p_.radius.begin(), p_.radius.end());
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.25 * r_min_;
 
+  parallel_ = p_.size() >= settings_.min_parallel_particles;
   sort_into_cells();
   build_pairs();
   partition_into_blocks();
@@ -218,7 +219,7 @@ void World::build_wall_candidates() {
 void World::partition_into_blocks() {
   // The block count depends on N only (never on threads): 8 bands for large worlds.
   const std::size_t n = p_.size();
-  const std::size_t nblock = std::clamp<std::size_t>(n / 2048, 1, 8);
+  const std::size_t nblock = std::clamp<std::size_t>(n / 1024, 1, 8);
   const std::size_t size = (n + nblock - 1) / nblock;
   block_start_.assign(nblock + 1, 0);
   for (std::size_t b = 0; b <= nblock; ++b) block_start_[b] = std::min(n, b * size);

@@ -17,6 +17,7 @@ struct RunRecord {
   std::int64_t cracks_tensile = 0;
   std::int64_t cracks_shear = 0;
   double wall_seconds = 0.0;
+  double particle_steps_per_second = 0.0;         // the run's DEM throughput
 };
 
 }  // namespace drillsim::dem

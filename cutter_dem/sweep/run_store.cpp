@@ -61,6 +61,7 @@ std::optional<RunRecord> RunStore::load(std::size_t index) const {
   r.cracks_tensile = j.at("cracks_tensile").get<std::int64_t>();
   r.cracks_shear = j.at("cracks_shear").get<std::int64_t>();
   r.wall_seconds = num("wall_seconds");
+  r.particle_steps_per_second = j.contains("particle_steps_per_second") ? num("particle_steps_per_second") : 0.0;
   return r;
 }
 
@@ -78,7 +79,8 @@ void RunStore::save(const RunRecord& r) const {
                   {"mean_horizontal_force_stderr_N_per_m", num(r.mean_horizontal_force_stderr_N_per_m)},
                   {"cracks_tensile", r.cracks_tensile},
                   {"cracks_shear", r.cracks_shear},
-                  {"wall_seconds", num(r.wall_seconds)}};
+                  {"wall_seconds", num(r.wall_seconds)},
+                  {"particle_steps_per_second", num(r.particle_steps_per_second)}};
   write_text_atomically(file_for(r.index), j.dump(1) + "\n");
 }
 

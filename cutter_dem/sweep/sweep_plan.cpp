@@ -1,7 +1,5 @@
 #include "cutter_dem/sweep/sweep_plan.hpp"
 
-#include <cmath>
-#include <stdexcept>
 
 #include "core/random.hpp"
 
@@ -37,21 +35,6 @@ std::vector<SweepRun> enumerate_runs(const SweepPlan& plan) {
     }
   }
   return runs;
-}
-
-std::vector<double> spaced_values(double from, double to, int points, bool log_spacing) {
-  if (points < 1) throw std::invalid_argument("spaced_values: points must be >= 1");
-  if (points == 1) return {from};
-  if (log_spacing && !(from > 0 && to > 0)) throw std::invalid_argument("spaced_values: log spacing needs positive ends");
-  std::vector<double> v(static_cast<std::size_t>(points));
-  for (int i = 0; i < points; ++i) {
-    const double w = static_cast<double>(i) / (points - 1);
-    v[static_cast<std::size_t>(i)] =
-        log_spacing ? std::exp(std::log(from) + w * (std::log(to) - std::log(from))) : from + w * (to - from);
-  }
-  v.front() = from;  // exact ends, whatever the rounding
-  v.back() = to;
-  return v;
 }
 
 }  // namespace drillsim::dem

@@ -37,8 +37,4 @@ struct SweepRun {
 /// All runs of a plan in index order.
 std::vector<SweepRun> enumerate_runs(const SweepPlan& plan);
 
-/// Evenly spaced (linear) or geometrically spaced (log) values from `from` to `to` inclusive.
-/// Log spacing needs from > 0. One point gives {from}.
-std::vector<double> spaced_values(double from, double to, int points, bool log_spacing);
-
 }  // namespace drillsim::dem

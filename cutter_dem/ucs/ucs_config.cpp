@@ -27,7 +27,7 @@ UcsScene read_ucs_scene(const Config& root) {
   t.timestep_safety = ld.number("timestep_safety", safety, Bounds{0.0, 1.0, true, false});
   t.platen_stiffness_factor = ld.number("platen_stiffness_factor", 10.0, Bounds::positive());
   t.platen_friction = ld.number("platen_friction", 0.0, Bounds::non_negative());
-  t.post_peak_fraction = ld.number("post_peak_fraction", 0.7, Bounds::open_fraction());
+  t.post_peak_fraction = ld.number("post_peak_fraction", 0.6, Bounds::open_fraction());
   t.max_axial_strain = ld.number("max_axial_strain", 0.02, Bounds{0.0, 0.5, true, true});
   t.record_every = ld.integer("record_every", 50, Bounds::at_least(1));
   t.release_steps = ld.integer("release_steps", 3000, Bounds::non_negative());

@@ -13,10 +13,11 @@ struct UcsSettings {
   double timestep_safety = 0.8;
   double platen_stiffness_factor = 10; // platen k_n = factor × E_c t (much stiffer than the rock)
   double platen_friction = 0.0;        // frictionless platens (ideal end conditions)
-  double post_peak_fraction = 0.7;     // stop when the stress has fallen to this fraction of the peak
+  double post_peak_fraction = 0.6;     // stop when the stress has fallen to this fraction of the peak
   double max_axial_strain = 0.02;      // or at this strain
   long record_every = 50;              // steps between curve points
   long release_steps = 3000;           // relaxation after the box is removed (bonds installed)
+  std::size_t min_parallel_particles = 4096;  // engine setting (tests lower it to exercise threads)
   void validate() const;
 };
 

@@ -46,6 +46,7 @@ UcsResult run_ucs_test(const Specimen& specimen, const Material& material, const
   WorldSettings ws;
   ws.local_damping = s.local_damping;
   ws.timestep_safety = s.timestep_safety;
+  ws.min_parallel_particles = s.min_parallel_particles;
   World w = make_bonded_world(specimen, material, ws);
   UcsResult res;
   res.bonds = w.bond_count();

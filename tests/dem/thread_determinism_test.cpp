@@ -11,10 +11,11 @@ using namespace drillsim::dem;
 namespace {
 std::uint64_t run(int threads, std::size_t* cracks) {
   omp_set_num_threads(threads);
-  World w = test_worlds::random_cluster(600, 21);
+  World w = test_worlds::random_cluster(2500, 21);
   w.settings().local_damping = 0.3;
+  w.settings().min_parallel_particles = 0;  // exercise the threaded path on a small world
   w.settings().track_energy = true;
-  w.run(200);
+  w.run(100);
   // bond every touching pair, then crush with the top wall
   const Particles& P = w.particles();
   std::vector<std::pair<ParticleId, ParticleId>> touching;
@@ -29,7 +30,7 @@ std::uint64_t run(int threads, std::size_t* cracks) {
                                           2e6, 0.0));
   w.walls()[2].motion = WallMotion::Velocity;
   w.walls()[2].vy = -2.0;
-  w.run(800);
+  w.run(500);
   *cracks = w.broken_bonds().size();
   const std::uint64_t h = w.state_hash();
   omp_set_num_threads(1);

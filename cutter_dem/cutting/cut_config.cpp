@@ -1,0 +1,98 @@
+#include "cutter_dem/cutting/cut_config.hpp"
+
+#include "core/error.hpp"
+#include "core/time_profile_config.hpp"
+#include "cutter_dem/material/material_config.hpp"
+
+namespace drillsim::dem::cutting {
+
+namespace {
+
+/// The fidelity presets: the knobs of docs/fidelity.md for the cut (explicit keys win).
+struct CutPreset {
+  double radius_min, length, depth, duration, safety;
+  double output_interval;
+};
+CutPreset preset_of(const std::string& name) {
+  if (name == "coarse") return {1.4e-3, 0.15, 0.03, 0.05, 0.9, 4e-5};
+  if (name == "fine") return {0.5e-3, 0.3, 0.05, 0.125, 0.6, 1e-5};
+  return {1.0e-3, 0.3, 0.05, 0.125, 0.8, 2e-5};
+}
+
+}  // namespace
+
+CutterGeometry read_cutter(const Config& c) {
+  CutterGeometry g;
+  g.back_rake = c.quantity("back_rake", Quantity::Angle, g.back_rake, Bounds::closed(-1.0, 1.0));
+  g.cutter_angle = c.quantity("cutter_angle", Quantity::Angle, g.cutter_angle, Bounds::closed(0.5, 2.6));
+  g.height = c.quantity("height", Quantity::Length, g.height, Bounds::positive());
+  g.length = c.quantity("length", Quantity::Length, g.length, Bounds::positive());
+  g.contact_modulus = c.quantity("contact_modulus", Quantity::Pressure, g.contact_modulus, Bounds::positive());
+  g.stiffness_ratio = c.number("stiffness_ratio", g.stiffness_ratio, Bounds::positive());
+  g.friction = c.number("friction", g.friction, Bounds::non_negative());
+  g.mass = c.quantity("mass", Quantity::Mass, g.mass, Bounds::positive());  // kg per metre of thickness
+  if (const std::string why = g.check(); !why.empty()) c.fail("", "cutter: " + why);
+  return g;
+}
+
+CutSetup read_cut_setup(const Config& root) {
+  CutSetup s;
+  const std::string fidelity = root.string("fidelity", "default", {"coarse", "default", "fine"});
+  const CutPreset pre = preset_of(fidelity);
+  s.material = read_material(root.child_or_include("material"));
+  s.material.radius_min = pre.radius_min;
+
+  const Config sp = root.child_or_empty("specimen");
+  s.material.radius_min = sp.quantity("radius_min", Quantity::Length, pre.radius_min, Bounds::positive());
+  if (sp.has("seed")) s.material.seed = static_cast<std::uint64_t>(sp.integer("seed", std::nullopt, Bounds::non_negative()));
+  s.specimen.length = sp.quantity("length", Quantity::Length, pre.length, Bounds::positive());
+  s.specimen.depth = sp.quantity("depth", Quantity::Length, pre.depth, Bounds::positive());
+  s.specimen.isotropic_stress = sp.quantity("isotropic_stress", Quantity::Pressure, s.specimen.isotropic_stress,
+                                            Bounds::non_negative());
+  s.specimen.release_steps = sp.integer("release_steps", s.specimen.release_steps, Bounds::non_negative());
+
+  s.cutter = read_cutter(root.child_or_include("cutter"));
+
+  const Config ld = root.child("loading");
+  s.force = read_time_profile(ld, "force", Quantity::ForcePerLength, std::nullopt, Bounds::non_negative());
+  if (s.force.upper_bound() <= 0) ld.fail("force", "the vertical force must be positive");
+  s.speed = read_time_profile(ld, "speed", Quantity::Speed, std::nullopt, Bounds::non_negative());
+  s.pressure = read_time_profile(ld, "pressure", Quantity::Pressure, 0.0, Bounds::non_negative());
+  s.start_offset = ld.quantity("start_offset", Quantity::Length, s.start_offset, Bounds::positive());
+  s.ramp_time = ld.quantity("ramp_time", Quantity::Time, s.ramp_time, Bounds::positive());
+  s.settle_time = ld.quantity("settle_time", Quantity::Time, s.settle_time, Bounds::positive());
+  s.settle_damping = ld.number("settle_damping", s.settle_damping, Bounds{0.0, 1.0, false, true});
+  s.confining_stress = ld.quantity("confining_stress", Quantity::Pressure, 0.0, Bounds::non_negative());
+  s.cleaning_fraction = ld.number("cleaning_fraction", 0.0, Bounds::fraction());
+
+  const Config nu = root.child_or_empty("numerics");
+  s.local_damping = nu.number("local_damping", s.local_damping, Bounds{0.0, 1.0, false, true});
+  s.timestep_safety = nu.number("timestep_safety", pre.safety, Bounds{0.0, 1.0, true, false});
+  s.wall_modulus = nu.quantity("wall_modulus", Quantity::Pressure, s.material.contact_modulus, Bounds::positive());
+  s.output_interval = nu.quantity("output_interval", Quantity::Time, pre.output_interval, Bounds::positive());
+  s.threads = static_cast<int>(nu.integer("threads", 1, Bounds::at_least(1)));
+
+  const Config pm = root.child_or_empty("pressure_method");
+  s.pressure_method.dilation = pm.number("dilation", s.pressure_method.dilation, Bounds{0.0, 1.0, true, true});
+  s.pressure_method.grid = pm.number("grid", s.pressure_method.grid, Bounds::positive());
+  s.pressure_update_steps = pm.integer("update_steps", s.pressure_update_steps, Bounds::at_least(1));
+
+  const Config st = root.child_or_empty("stop");
+  s.stop.duration = st.quantity("duration", Quantity::Time, pre.duration, Bounds::non_negative());
+  s.stop.cut_length = st.quantity("cut_length", Quantity::Length, 0.0, Bounds::non_negative());
+  s.stop.stderr_tolerance = st.number("stderr_tolerance", 0.0, Bounds::non_negative());
+  s.stop.min_duration = st.quantity("min_duration", Quantity::Time, s.stop.min_duration, Bounds::non_negative());
+
+  const Config out = root.child_or_empty("output");
+  const double end = s.stop.duration > 0 ? s.stop.duration : 0.0;
+  s.snapshot_times = out.quantity_list("snapshot_times", Quantity::Time,
+                                       std::vector<double>{0.0, 0.25 * end, 0.5 * end, end}, Bounds::non_negative());
+  try {
+    s.validate();
+  } catch (const InputError& e) {
+    root.fail("loading", e.what());
+  }
+  return s;
+}
+
+}  // namespace drillsim::dem::cutting

@@ -1,0 +1,56 @@
+#include "cutter_dem/cutting/cut_figures.hpp"
+
+#include <cmath>
+
+#include "core/steady_state.hpp"
+
+namespace drillsim::dem::cutting {
+
+CutFigures compute_cut_figures(const CutSeries& s, double distance) {
+  CutFigures f;
+  const std::size_t n = s.size();
+  if (n == 0) return f;
+  f.duration_s = s.time_s.back();
+  f.cut_length_m = distance;
+  f.final_cut_depth_m = s.running_mean_depth_m.back();
+  f.settled_depth_m = s.depth_m.front();
+  // Steady window from the depth; the forces use the same window (samples after t = 0 only: the
+  // first sample holds the settled state, not an interval average).
+  const std::vector<double> depth(s.depth_m.begin() + 1, s.depth_m.end());
+  const std::vector<double> fh(s.force_horizontal_N_per_m.begin() + 1, s.force_horizontal_N_per_m.end());
+  const std::vector<double> fv(s.force_vertical_N_per_m.begin() + 1, s.force_vertical_N_per_m.end());
+  if (!depth.empty()) {
+    const SteadyStateEstimate d = steady_state(depth);
+    f.mean_cut_depth_m = d.mean;
+    f.mean_cut_depth_stderr_m = d.stderr_;
+    f.steady_batches = d.batches;
+    f.steady_state_start_s = s.time_s[d.start_index + 1];
+    const SteadyStateEstimate h = batch_means(fh, d.start_index);
+    f.mean_horizontal_force_N_per_m = h.mean;
+    f.mean_horizontal_force_stderr_N_per_m = h.stderr_;
+    f.mean_vertical_force_N_per_m = mean_of(fv, d.start_index, fv.size());
+  }
+  f.mean_speed_m_per_s = f.duration_s > 0 ? distance / f.duration_s : 0.0;
+  f.material_removal_rate_m2_per_s = f.final_cut_depth_m * f.mean_speed_m_per_s;
+  f.energy_horizontal_J_per_m = s.work_horizontal_J_per_m.back();
+  f.energy_vertical_J_per_m = s.work_vertical_J_per_m.back();
+  const double volume = f.final_cut_depth_m * distance;
+  f.mse_Pa = volume > 0 ? (f.energy_horizontal_J_per_m + f.energy_vertical_J_per_m) / volume : 0.0;
+  // Initial penetration.
+  const double target = 0.9 * f.mean_cut_depth_m;
+  if (f.mean_cut_depth_m > f.settled_depth_m) {
+    for (std::size_t i = 1; i < n; ++i)
+      if (s.depth_m[i] >= target) {
+        f.initial_penetration_duration_s = s.time_s[i];
+        f.initial_penetration_rate_m_per_s = (s.depth_m[i] - f.settled_depth_m) / s.time_s[i];
+        break;
+      }
+  }
+  f.cracks_tensile = static_cast<std::int64_t>(s.cracks_tensile.back());
+  f.cracks_shear = static_cast<std::int64_t>(s.cracks_shear.back());
+  const double input = s.energy_input_J_per_m.back();
+  f.energy_residual_fraction = input != 0 ? std::fabs(s.energy_residual_J_per_m.back()) / std::fabs(input) : 0.0;
+  return f;
+}
+
+}  // namespace drillsim::dem::cutting

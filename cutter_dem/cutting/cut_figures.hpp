@@ -1,0 +1,14 @@
+#pragma once
+// The summary figures of a cut from its time series (design: cutter_dem.md, "Outputs"):
+//   final_cut_depth = C̄ at the end; mean depth and horizontal force over the steady window
+//   (transient by MSER-5 on C(t), standard errors by batch means: core/steady_state.hpp);
+//   MRR = C̄ · V̄; MSE = (ME_h + ME_v) / (C̄ · distance cut), energy over the swept cross-section;
+//   initial penetration: from t = 0 until C first reaches 90% of the steady mean (when it starts
+//   below it), with its mean rate.
+#include "cutter_dem/cutting/cut_result.hpp"
+
+namespace drillsim::dem::cutting {
+
+CutFigures compute_cut_figures(const CutSeries& s, double distance_cut_m);
+
+}  // namespace drillsim::dem::cutting

@@ -1,0 +1,175 @@
+#include "cutter_dem/cutting/cut_output.hpp"
+
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.hpp"
+#include "core/hdf5_io.hpp"
+#include "cutter_dem/engine/vtk_writer.hpp"
+
+namespace drillsim::dem::cutting {
+
+namespace {
+
+struct Column { const char* name; const std::vector<double>* data; };
+
+std::vector<Column> columns_of(const CutSeries& s) {
+  return {{"time_s", &s.time_s},
+          {"tip_x_m", &s.tip_x_m},
+          {"tip_y_m", &s.tip_y_m},
+          {"depth_m", &s.depth_m},
+          {"running_mean_depth_m", &s.running_mean_depth_m},
+          {"force_horizontal_N_per_m", &s.force_horizontal_N_per_m},
+          {"force_vertical_N_per_m", &s.force_vertical_N_per_m},
+          {"applied_force_N_per_m", &s.applied_force_N_per_m},
+          {"speed_m_per_s", &s.speed_m_per_s},
+          {"pressure_Pa", &s.pressure_Pa},
+          {"work_horizontal_J_per_m", &s.work_horizontal_J_per_m},
+          {"work_vertical_J_per_m", &s.work_vertical_J_per_m},
+          {"cracks_tensile", &s.cracks_tensile},
+          {"cracks_shear", &s.cracks_shear},
+          {"bonds_left", &s.bonds_left},
+          {"particles_removed", &s.particles_removed},
+          {"energy_input_J_per_m", &s.energy_input_J_per_m},
+          {"energy_pressure_J_per_m", &s.energy_pressure_J_per_m},
+          {"energy_kinetic_J_per_m", &s.energy_kinetic_J_per_m},
+          {"energy_strain_J_per_m", &s.energy_strain_J_per_m},
+          {"energy_friction_J_per_m", &s.energy_friction_J_per_m},
+          {"energy_damping_J_per_m", &s.energy_damping_J_per_m},
+          {"energy_bonds_J_per_m", &s.energy_bonds_J_per_m},
+          {"energy_removed_J_per_m", &s.energy_removed_J_per_m},
+          {"energy_residual_J_per_m", &s.energy_residual_J_per_m}};
+}
+
+}  // namespace
+
+void write_cut_results(const std::filesystem::path& dir, const CutSetup& setup, const CutResult& r,
+                       const std::string& scene_yaml) {
+  const auto cols = columns_of(r.series);
+  {
+    h5::Writer w(dir / "results.h5");
+    for (const Column& c : cols) w.write(std::string("/series/") + c.name, *c.data);
+    std::vector<double> t, x, y, e;
+    std::vector<std::int64_t> mode, a, b;
+    for (const BrokenBond& k : r.cracks) {
+      t.push_back(k.time); x.push_back(k.x); y.push_back(k.y); e.push_back(k.energy);
+      mode.push_back(k.mode == BondFailure::Tensile ? 1 : 2);
+      a.push_back(k.a); b.push_back(k.b);
+    }
+    // Crack times are on the world clock; shift them to cut time (t = 0 when the cutter moves).
+    const double shift = r.series.time_s.empty() ? 0.0 : r.cut_start_world_time_s;
+    for (double& v : t) v -= shift;
+    w.write("/cracks/time_s", t);
+    w.write("/cracks/x_m", x);
+    w.write("/cracks/y_m", y);
+    w.write("/cracks/energy_J_per_m", e);
+    w.write_int("/cracks/mode", mode);
+    w.write_int("/cracks/particle_a", a);
+    w.write_int("/cracks/particle_b", b);
+    w.attribute("/cracks", "mode_meaning", "1 tensile, 2 shear");
+    for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
+      const CutSnapshot& s = r.snapshots[k];
+      const std::string g = fmt::format("/snapshots/{:03d}", k);
+      w.write(g + "/x_m", s.x);
+      w.write(g + "/y_m", s.y);
+      w.write(g + "/radius_m", s.radius);
+      w.write(g + "/vx_m_per_s", s.vx);
+      w.write(g + "/vy_m_per_s", s.vy);
+      w.write_int(g + "/id", {s.id.begin(), s.id.end()});
+      w.write_int(g + "/bond_a", {s.bond_a.begin(), s.bond_a.end()});
+      w.write_int(g + "/bond_b", {s.bond_b.begin(), s.bond_b.end()});
+      std::vector<double> poly;
+      for (const Point& p : s.cutter) { poly.push_back(p.x); poly.push_back(p.y); }
+      w.write(g + "/cutter_xy_m", poly, {4, 2});
+      w.attribute(g, "time_s", s.time);
+    }
+    const CutFigures& f = r.figures;
+    w.attribute("/", "surface_y_m", r.surface_y_m);
+    w.attribute("/", "specimen_length_m", setup.specimen.length);
+    w.attribute("/", "specimen_depth_m", setup.specimen.depth);
+    w.attribute("/", "radius_min_m", setup.material.radius_min);
+    w.attribute("/", "mean_cut_depth_m", f.mean_cut_depth_m);
+    w.attribute("/", "final_cut_depth_m", f.final_cut_depth_m);
+    w.attribute("/", "steady_state_start_s", f.steady_state_start_s);
+    w.attribute("/", "mean_horizontal_force_N_per_m", f.mean_horizontal_force_N_per_m);
+    w.attribute("/", "force_profile", setup.force.describe());
+    w.attribute("/", "speed_profile", setup.speed.describe());
+    w.attribute("/", "pressure_profile", setup.pressure.describe());
+    w.attribute("/", "scene_yaml", scene_yaml);
+    w.attribute("/", "specimen_hash", r.specimen_hash);
+    w.stamp_provenance();
+    w.commit();
+  }
+  {
+    std::string csv;
+    for (std::size_t c = 0; c < cols.size(); ++c) csv += fmt::format("{}{}", c ? "," : "", cols[c].name);
+    csv += "\n";
+    for (std::size_t i = 0; i < r.series.size(); ++i) {
+      for (std::size_t c = 0; c < cols.size(); ++c) csv += fmt::format("{}{:.9g}", c ? "," : "", (*cols[c].data)[i]);
+      csv += "\n";
+    }
+    write_text_atomically(dir / "timeseries.csv", csv);
+  }
+  std::filesystem::create_directories(dir / "snapshots");
+  for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
+    const CutSnapshot& s = r.snapshots[k];
+    write_particles_vtk(dir / "snapshots" / fmt::format("particles_{:03d}.vtk", k), s.x, s.y, s.radius, s.vx, s.vy, s.id);
+    std::vector<BrokenBond> shifted = r.cracks;
+    for (BrokenBond& b : shifted) b.time -= r.cut_start_world_time_s;
+    write_cracks_vtk(dir / "snapshots" / fmt::format("cracks_{:03d}.vtk", k), shifted, s.time);
+  }
+}
+
+void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
+  const CutFigures& f = r.figures;
+  sm.set("final_cut_depth_m", f.final_cut_depth_m);
+  sm.set("mean_cut_depth_m", f.mean_cut_depth_m);
+  sm.set("mean_cut_depth_stderr_m", f.mean_cut_depth_stderr_m);
+  sm.set("mean_horizontal_force_N_per_m", f.mean_horizontal_force_N_per_m);
+  sm.set("mean_horizontal_force_stderr_N_per_m", f.mean_horizontal_force_stderr_N_per_m);
+  sm.set("mean_vertical_force_N_per_m", f.mean_vertical_force_N_per_m);
+  sm.set("mse_Pa", f.mse_Pa);
+  sm.set("material_removal_rate_m2_per_s", f.material_removal_rate_m2_per_s);
+  sm.set("initial_penetration_rate_m_per_s", f.initial_penetration_rate_m_per_s);
+  sm.set("initial_penetration_duration_s", f.initial_penetration_duration_s);
+  sm.set("settled_depth_m", f.settled_depth_m);
+  sm.set("steady_state_start_s", f.steady_state_start_s);
+  sm.set("steady_state_batches", f.steady_batches);
+  sm.set("cracks_tensile", f.cracks_tensile);
+  sm.set("cracks_shear", f.cracks_shear);
+  sm.set("energy_horizontal_J_per_m", f.energy_horizontal_J_per_m);
+  sm.set("energy_vertical_J_per_m", f.energy_vertical_J_per_m);
+  sm.set("energy_input_J_per_m", r.energy_total_input_J_per_m);
+  sm.set("energy_residual_J_per_m", r.energy_total_residual_J_per_m);
+  sm.set("energy_residual_fraction", f.energy_residual_fraction);
+  sm.set("cut_length_m", f.cut_length_m);
+  sm.set("cut_duration_s", f.duration_s);
+  sm.set("stop_reason", r.stop_reason);
+  sm.set("particles", r.particles);
+  sm.set("bonds_initial", r.bonds_initial);
+  sm.set("particles_removed", static_cast<std::size_t>(r.series.particles_removed.empty() ? 0.0 : r.series.particles_removed.back()));
+  sm.set("surface_y_m", r.surface_y_m);
+  sm.set("radius_min_m", s.material.radius_min);
+  sm.set("specimen_length_m", s.specimen.length);
+  sm.set("specimen_depth_m", s.specimen.depth);
+  sm.set("specimen_hash", r.specimen_hash);
+  sm.set("specimen_reused", r.specimen_reused);
+  sm.set("local_damping", s.local_damping);
+  sm.set("particle_friction", s.material.friction);
+  sm.set("cutter_friction", s.cutter.friction);
+  sm.set("cutter_back_rake_rad", s.cutter.back_rake);
+  sm.set("cutter_mass_kg_per_m", s.cutter.mass);
+  sm.set("timestep_s", r.timestep_s);
+  sm.set("critical_timestep_s", r.critical_timestep_s);
+  sm.set("timestep_safety", s.timestep_safety);
+  sm.set("steps", r.steps);
+  sm.set("loop_seconds", r.loop_seconds);
+  sm.set("particle_steps_per_second", r.particle_steps_per_second);
+  sm.set("threads", s.threads);
+  sm.set("force_profile", s.force.describe());
+  sm.set("speed_profile", s.speed.describe());
+  sm.set("pressure_profile", s.pressure.describe());
+}
+
+}  // namespace drillsim::dem::cutting

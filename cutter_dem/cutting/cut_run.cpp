@@ -1,0 +1,357 @@
+#include "cutter_dem/cutting/cut_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+#include <fmt/format.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "core/steady_state.hpp"
+#include "cutter_dem/cutting/cut_figures.hpp"
+#include "cutter_dem/engine/local_damping.hpp"
+#include "cutter_dem/genesis/genesis.hpp"
+#include "cutter_dem/material/bond_specimen.hpp"
+
+namespace drillsim::dem::cutting {
+
+namespace {
+
+/// Sets the OpenMP thread count of the calling thread for the scope of a run, and restores it.
+class ThreadScope {
+ public:
+  explicit ThreadScope(int threads) {
+#ifdef _OPENMP
+    saved_ = omp_get_max_threads();
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+  }
+  ~ThreadScope() {
+#ifdef _OPENMP
+    omp_set_num_threads(saved_);
+#endif
+  }
+ private:
+  int saved_ = 1;
+};
+
+/// The original surface: the mean over columns (2 R_max wide) of the highest grain top.
+double mean_surface(const Particles& P, double x0, double x1, double column) {
+  const long n = std::max(1L, static_cast<long>((x1 - x0) / column));
+  std::vector<double> top(static_cast<std::size_t>(n), -1e300);
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const long c = std::clamp(static_cast<long>((P.x[k] - x0) / column), 0L, n - 1);
+    top[static_cast<std::size_t>(c)] = std::max(top[static_cast<std::size_t>(c)], P.y[k] + P.radius[k]);
+  }
+  double s = 0.0;
+  long m = 0;
+  for (double t : top)
+    if (t > -1e299) { s += t; ++m; }
+  return m ? s / m : 0.0;
+}
+
+/// Highest grain top within [x0, x1].
+double local_top(const Particles& P, double x0, double x1) {
+  double top = -1e300;
+  for (std::size_t k = 0; k < P.size(); ++k)
+    if (P.x[k] + P.radius[k] >= x0 && P.x[k] - P.radius[k] <= x1) top = std::max(top, P.y[k] + P.radius[k]);
+  return top;
+}
+
+CutSnapshot snapshot_of(World& w, const CutterHandle& cutter, const CutterGeometry& g, double t) {
+  CutSnapshot s;
+  const Particles& P = w.particles();
+  s.time = t;
+  s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy;
+  s.id.assign(P.id.begin(), P.id.end());
+  for (const auto& b : w.bonds()) {
+    s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(b.a)));
+    s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b.b)));
+  }
+  s.cutter = cutter_outline(g, cutter_tip(w, cutter));
+  return s;
+}
+
+struct Dissipation {
+  double friction, damping, bonds, removed;
+};
+
+}  // namespace
+
+GenesisRecipe specimen_recipe(const CutSetup& s) {
+  return GenesisRecipe::of(s.material, s.specimen.length, s.specimen.depth, s.specimen.isotropic_stress);
+}
+
+CutResult run_cut(const CutSetup& s, const CutRunOptions& options) {
+  s.validate();
+  bool reused = false;
+  const Specimen specimen = cached_specimen(specimen_recipe(s), &reused);
+  CutResult r = run_cut(s, specimen, options);
+  r.specimen_reused = reused;
+  return r;
+}
+
+CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options) {
+  s.validate();
+  if (std::fabs(specimen.width - s.specimen.length) > 1e-9 || std::fabs(specimen.height - s.specimen.depth) > 1e-9)
+    throw InputError(fmt::format("cut: the specimen is {:g} x {:g} m, the setup asks for {:g} x {:g} m", specimen.width,
+                                 specimen.height, s.specimen.length, s.specimen.depth));
+  ThreadScope threads(s.threads);
+  CutResult res;
+  res.specimen_hash = specimen.recipe_hash;
+  const double L = s.specimen.length, D = s.specimen.depth;
+  const double r_min = s.material.radius_min, r_max = r_min * s.material.radius_ratio;
+
+  WorldSettings ws;
+  ws.local_damping = s.local_damping;
+  ws.timestep_safety = s.timestep_safety;
+  ws.track_energy = true;
+  World w = make_bonded_world(specimen, s.material, ws);
+  res.particles = w.particles().size();
+  res.bonds_initial = w.bond_count();
+
+  // Walls: left, right, bottom (fixed, smooth), tall enough to keep the debris in.
+  const double wall_top = D + 2.0 * s.cutter.height + 0.02;
+  Wall wall;
+  wall.model.modulus = s.wall_modulus;
+  wall.model.stiffness_ratio = s.material.contact_stiffness_ratio;
+  wall.model.friction = 0.0;
+  wall.ax = -r_max; wall.ay = 0.0; wall.bx = L + r_max; wall.by = 0.0;
+  w.add_wall(wall);
+  const bool servo = s.confining_stress > 0.0;
+  for (int side = 0; side < 2; ++side) {
+    Wall lw = wall;
+    const double x = side == 0 ? 0.0 : L;
+    lw.ax = x; lw.ay = -r_max; lw.bx = x; lw.by = wall_top;
+    if (servo) {
+      lw.motion = WallMotion::Servo;
+      lw.servo_stress = s.confining_stress;
+      lw.dir_x = side == 0 ? 1.0 : -1.0;
+      lw.loaded_length = D;
+      lw.servo_max_speed = 0.05;
+    }
+    w.add_wall(lw);
+  }
+  const double margin = 0.05;
+  w.settings().domain_min_x = -margin;
+  w.settings().domain_max_x = L + margin;
+  w.settings().domain_min_y = -margin;
+  w.settings().domain_max_y = wall_top + margin;
+  res.box_x0 = 0.0; res.box_x1 = L; res.box_y0 = 0.0;
+
+  // Release: the genesis box becomes the walls, the top is free; the locked-in stress relaxes.
+  w.run(s.specimen.release_steps);
+  const double surface = mean_surface(w.particles(), 0.0, L, 2.0 * r_max);
+  res.surface_y_m = surface;
+
+  // The cutter sits just above the grains under it near the left end.
+  const double tip_x = s.start_offset;
+  const double reach = cutter_front_reach(s.cutter);
+  const double tip_y = local_top(w.particles(), tip_x - s.cutter.length, tip_x + reach) + 0.02 * r_min;
+  const CutterHandle cutter = add_cutter(w, s.cutter, {tip_x, tip_y});
+  RigidBody* body = &w.bodies()[cutter.body];
+  w.prepare();
+
+  const EnergyAccount e0 = w.energy();
+  const std::size_t cracks0 = w.broken_bonds().size();
+  const bool pressurised = s.pressure.upper_bound() > 0.0;
+  const FluidBox fluid{0.0, L, 0.0, wall_top};
+  double pc_x = 0.0, pc_y = 0.0;  // pressure force on the cutter, N/m
+  auto update_pressure = [&](double p) {
+    if (!pressurised) return;
+    const auto outline = cutter_outline(s.cutter, cutter_tip(w, cutter));
+    const std::vector<Point> poly(outline.begin(), outline.end());
+    const PressureForces pf = compute_pressure_forces(w.particles(), fluid, p, r_min, s.pressure_method, &poly);
+    Particles& P = w.particles();
+    P.fext_x = pf.fx;
+    P.fext_y = pf.fy;
+    pc_x = pf.cutter_fx;
+    pc_y = pf.cutter_fy;
+  };
+
+  // Bookkeeping shared by both phases.
+  double work_h = 0.0, work_v = 0.0, damper_work = 0.0;
+  double particle_steps = 0.0;
+  long steps = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto step_once = [&](double force, double pressure, double vx, bool damped) {
+    if (steps % s.pressure_update_steps == 0) update_pressure(pressure);
+    body = &w.bodies()[cutter.body];
+    double fy = -force + pc_y;
+    if (damped) {
+      const double d = local_damping_force(body->force_y + fy, body->vy, s.settle_damping);
+      fy += d;
+      damper_work += d * body->vy * w.timestep();
+    }
+    body->applied_fx = pc_x;
+    body->applied_fy = fy;
+    set_cutter_horizontal_velocity(w, cutter, vx);
+    const double vwx = vx, vwy = body->vy;
+    particle_steps += static_cast<double>(w.particles().size());
+    w.step();
+    ++steps;
+    body = &w.bodies()[cutter.body];
+    const double dt = w.timestep();
+    work_h += -body->force_x * vwx * dt;
+    work_v += -body->force_y * vwy * dt;
+    if (!std::isfinite(body->vy) || std::fabs(body->vy) > 1e3)
+      throw SimulationError(fmt::format("the cutter's motion diverged at step {}, t = {:.6g} s (vertical speed {:.3g} "
+                                        "m/s); likely cause: a cutter mass too small for its contact stiffness",
+                                        w.step_count(), w.time(), body->vy));
+  };
+  auto check_bounds = [&](double t) {
+    const Point tip = cutter_tip(w, cutter);
+    if (tip.y < 2.0 * r_max)
+      throw SimulationError(fmt::format(
+          "the cutter reached the bottom of the specimen at t = {:.4g} s: its tip is {:.3g} m below the original "
+          "surface of a {:.3g} m deep specimen. The force ({:.3g} N/m) is too large for this rock, or the specimen too "
+          "shallow (specimen.depth)",
+          t, surface - tip.y, D, s.force(std::max(0.0, t))));
+    if (tip.x + reach > L - 2.0 * r_max)
+      throw SimulationError(fmt::format(
+          "the cutter reached the end of the specimen at t = {:.4g} s after cutting {:.3g} m; shorten the run "
+          "(stop.duration, stop.cut_length), or lengthen the specimen (specimen.length)",
+          t, tip.x - tip_x));
+  };
+
+  // Settle: F and P ramped up, the cutter damped, no horizontal motion.
+  const double t_settle0 = w.time();
+  while (w.time() - t_settle0 < s.settle_time) {
+    const double tau = w.time() - t_settle0;
+    const double ramp = std::min(1.0, tau / s.ramp_time);
+    step_once(ramp * s.force(0.0), ramp * s.pressure(0.0), 0.0, true);
+    if (steps % 64 == 0) check_bounds(tau - s.settle_time);
+  }
+  res.snapshots.reserve(s.snapshot_times.size());
+  std::vector<double> snap_times = s.snapshot_times;
+  std::sort(snap_times.begin(), snap_times.end());
+  std::size_t next_snap = 0;
+
+  // Cut.
+  const double t0 = w.time();
+  res.cut_start_world_time_s = t0;
+  CutSeries& S = res.series;
+  double depth_integral = 0.0, fh_acc = 0.0, fv_acc = 0.0, acc_time = 0.0, next_sample = 0.0;
+  double prev_depth = surface - cutter_tip(w, cutter).y;
+  std::unordered_set<ParticleId> cleaning_decided;
+  Random clean_rng(Random::derive(s.material.seed, 0xc1ea));
+  auto sample = [&](double t) {
+    const Point tip = cutter_tip(w, cutter);
+    const double depth = surface - tip.y;
+    S.time_s.push_back(t);
+    S.tip_x_m.push_back(tip.x);
+    S.tip_y_m.push_back(tip.y);
+    S.depth_m.push_back(depth);
+    S.running_mean_depth_m.push_back(t > 0 ? depth_integral / t : depth);
+    const double avg_h = acc_time > 0 ? fh_acc / acc_time : -w.bodies()[cutter.body].force_x;
+    const double avg_v = acc_time > 0 ? fv_acc / acc_time : w.bodies()[cutter.body].force_y;
+    S.force_horizontal_N_per_m.push_back(avg_h);
+    S.force_vertical_N_per_m.push_back(avg_v);
+    fh_acc = fv_acc = acc_time = 0.0;
+    S.applied_force_N_per_m.push_back(s.force(t));
+    S.speed_m_per_s.push_back(s.speed(t));
+    S.pressure_Pa.push_back(s.pressure(t));
+    S.work_horizontal_J_per_m.push_back(work_h);
+    S.work_vertical_J_per_m.push_back(work_v);
+    double tens = 0, shear = 0;
+    for (std::size_t c = cracks0; c < w.broken_bonds().size(); ++c)
+      (w.broken_bonds()[c].mode == BondFailure::Tensile ? tens : shear) += 1.0;
+    S.cracks_tensile.push_back(tens);
+    S.cracks_shear.push_back(shear);
+    S.bonds_left.push_back(static_cast<double>(w.bond_count()));
+    S.particles_removed.push_back(static_cast<double>(w.removed_count()));
+    const EnergyAccount e = w.energy();
+    const double input = (e.wall_work - e0.wall_work) + (e.external_work - e0.external_work);
+    const double dk = e.kinetic - e0.kinetic, ds = (e.contact_strain + e.bond_strain) - (e0.contact_strain + e0.bond_strain);
+    const Dissipation d{e.friction - e0.friction, (e.local_damping - e0.local_damping) + (e.dashpots - e0.dashpots),
+                        e.broken_bonds - e0.broken_bonds, e.removed - e0.removed};
+    S.energy_input_J_per_m.push_back(input);
+    S.energy_pressure_J_per_m.push_back(e.external_work - e0.external_work);
+    S.energy_kinetic_J_per_m.push_back(dk);
+    S.energy_strain_J_per_m.push_back(ds);
+    S.energy_friction_J_per_m.push_back(d.friction);
+    S.energy_damping_J_per_m.push_back(d.damping);
+    S.energy_bonds_J_per_m.push_back(d.bonds);
+    S.energy_removed_J_per_m.push_back(d.removed);
+    S.energy_residual_J_per_m.push_back(dk + ds - (input - d.friction - d.damping - d.bonds - d.removed));
+  };
+  const double work_h0 = work_h, work_v0 = work_v;
+  work_h = work_v = 0.0;
+  (void)work_h0; (void)work_v0;
+  sample(0.0);
+  next_sample = s.output_interval;
+  double t = 0.0, distance = 0.0;
+  std::string stop = "duration";
+  long last_progress = 0;
+  for (;;) {
+    if (next_snap < snap_times.size() && t >= snap_times[next_snap] - 1e-12) {
+      res.snapshots.push_back(snapshot_of(w, cutter, s.cutter, t));
+      ++next_snap;
+    }
+    if (s.stop.duration > 0 && t >= s.stop.duration - 1e-12) { stop = "duration"; break; }
+    if (s.stop.cut_length > 0 && distance >= s.stop.cut_length) { stop = "cut_length"; break; }
+    const double v = s.speed(t);
+    step_once(s.force(t), s.pressure(t), v, false);
+    const double dt = w.timestep();
+    t = w.time() - t0;
+    distance += v * dt;
+    const double depth = surface - cutter_tip(w, cutter).y;
+    depth_integral += 0.5 * (depth + prev_depth) * dt;
+    prev_depth = depth;
+    fh_acc += -w.bodies()[cutter.body].force_x * dt;
+    fv_acc += w.bodies()[cutter.body].force_y * dt;
+    acc_time += dt;
+    if (t >= next_sample - 1e-12) {
+      sample(t);
+      next_sample += s.output_interval;
+      if (s.stop.stderr_tolerance > 0 && t >= s.stop.min_duration && S.size() % 50 == 0) {
+        const SteadyStateEstimate est = steady_state(S.depth_m);
+        if (est.batches >= 10 && est.mean > 0 && est.stderr_ / est.mean < s.stop.stderr_tolerance) {
+          stop = "stderr_tolerance";
+          break;
+        }
+      }
+    }
+    if (steps % 64 == 0) check_bounds(t);
+    if (s.cleaning_fraction > 0 && steps % 1000 == 0) {
+      std::vector<int> bonded(w.particles().size(), 0);
+      for (const auto& b : w.bonds()) { ++bonded[w.index_of(b.a)]; ++bonded[w.index_of(b.b)]; }
+      const Point tip = cutter_tip(w, cutter);
+      const double behind = tip.x - s.cutter.length - 2.0 * r_max;
+      const Particles& P = w.particles();
+      for (std::size_t k = 0; k < P.size(); ++k) {
+        if (bonded[k] || P.x[k] > behind || P.y[k] < tip.y - 2.0 * r_max) continue;
+        if (!cleaning_decided.insert(P.id[k]).second) continue;
+        // Decided once per particle, in storage order (deterministic: the order is a function of the state).
+        if (clean_rng.uniform() < s.cleaning_fraction) w.remove_particle(P.id[k]);
+      }
+    }
+    if (options.progress && steps - last_progress >= 2000) {
+      last_progress = steps;
+      const double frac = s.stop.duration > 0 ? t / s.stop.duration : distance / s.stop.cut_length;
+      options.progress(std::min(1.0, frac), fmt::format("depth {:.2f} mm", 1e3 * depth));
+    }
+  }
+  if (S.time_s.back() < t - 1e-12) sample(t);
+  res.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res.steps = steps;
+  res.particle_steps_per_second = res.loop_seconds > 0 ? particle_steps / res.loop_seconds : 0.0;
+  res.timestep_s = w.timestep();
+  res.critical_timestep_s = w.critical_timestep();
+  res.cracks.assign(w.broken_bonds().begin() + static_cast<long>(cracks0), w.broken_bonds().end());
+  res.stop_reason = stop;
+  res.figures = compute_cut_figures(S, distance);
+  res.energy_total_input_J_per_m = S.energy_input_J_per_m.back();
+  res.energy_total_residual_J_per_m = S.energy_residual_J_per_m.back();
+  (void)damper_work;
+  return res;
+}
+
+}  // namespace drillsim::dem::cutting

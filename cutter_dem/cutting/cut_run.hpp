@@ -1,0 +1,29 @@
+#pragma once
+// Runs one cut (design: cutter_dem.md, "Cutting"). Writes nothing (the scene writes the outputs);
+// holds no global state, so several runs may go on in several threads at once. Throws
+// SimulationError when the run diverges or the cutter reaches the bottom or the end of the specimen.
+#include <functional>
+#include <string>
+
+#include "cutter_dem/cutting/cut_result.hpp"
+#include "cutter_dem/cutting/cut_setup.hpp"
+#include "cutter_dem/genesis/genesis_recipe.hpp"
+#include "cutter_dem/genesis/specimen.hpp"
+
+namespace drillsim::dem::cutting {
+
+struct CutRunOptions {
+  /// Called now and then from the running thread with the fraction done and a note (may be empty).
+  std::function<void(double, const std::string&)> progress;
+};
+
+/// The cut on the cached genesis specimen of `s` (made and stored in the cache when missing).
+CutResult run_cut(const CutSetup& s, const CutRunOptions& options = {});
+
+/// The cut on a given specimen (its box must be s.specimen.length × s.specimen.depth).
+CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options = {});
+
+/// The genesis recipe of the specimen a cut uses.
+GenesisRecipe specimen_recipe(const CutSetup& s);
+
+}  // namespace drillsim::dem::cutting

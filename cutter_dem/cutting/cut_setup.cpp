@@ -1,0 +1,103 @@
+#include "cutter_dem/cutting/cut_setup.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace drillsim::dem::cutting {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+/// A lower estimate of the timestep the run will use: a smallest grain with six contacts and
+/// bonds of the material's stiffness (the engine computes the real one from the contacts).
+double estimated_timestep(const CutSetup& s) {
+  const Material& m = s.material;
+  const double rho_p = m.bulk_density / (1.0 - 0.16);
+  const double mass = rho_p * kPi * m.radius_min * m.radius_min;
+  const double k = 3.0 * (m.contact_modulus + m.bond_modulus) * (1.0 + 1.0 / m.contact_stiffness_ratio);
+  return s.timestep_safety * std::sqrt(mass / k);
+}
+
+void CutSetup::validate() const {
+  auto fail = [](const std::string& what) { throw InputError("cut: " + what); };
+  material.validate();
+  if (const std::string why = cutter.check(); !why.empty()) fail("cutter: " + why);
+  const double r_max = material.radius_min * material.radius_ratio;
+  if (specimen.length < 20 * r_max || specimen.depth < 8 * r_max)
+    fail(fmt::format("the specimen ({:g} x {:g} m) must be at least 20 x 8 of the largest grains ({:g} m) across",
+                     specimen.length, specimen.depth, 2 * r_max));
+  if (specimen.isotropic_stress < 0) fail("specimen.isotropic_stress must be >= 0");
+  if (specimen.release_steps < 0) fail("specimen.release_steps must be >= 0");
+  if (!(start_offset >= 2 * r_max) || start_offset + cutter_front_reach(cutter) + 4 * r_max >= specimen.length)
+    fail(fmt::format("start_offset {:g} m must leave the cutter inside the specimen (>= {:g} m from the left wall)",
+                     start_offset, 2 * r_max));
+  if (force.lower_bound() < 0) fail(fmt::format("force: the force must never be negative (profile {})", force.describe()));
+  if (force.upper_bound() <= 0) fail("force: the force must be positive somewhere");
+  if (speed.lower_bound() < 0) fail(fmt::format("speed: the speed must never be negative (profile {})", speed.describe()));
+  if (pressure.lower_bound() < 0) fail(fmt::format("pressure: the pressure must never be negative (profile {})", pressure.describe()));
+  const double dt = estimated_timestep(*this);
+  for (const auto* p : {&force, &speed, &pressure}) {
+    const double period = p->shortest_period();
+    if (period < 20.0 * dt)
+      fail(fmt::format("the profile {} has a period of {:.3g} s, only {:.1f} timesteps of about {:.3g} s: the DEM "
+                       "cannot follow it (need at least 20 timesteps per period)",
+                       p->describe(), period, period / dt, dt));
+  }
+  if (!(ramp_time > 0) || !(settle_time >= ramp_time)) fail("ramp_time must be > 0 and settle_time >= ramp_time");
+  if (!(settle_damping >= 0 && settle_damping < 1)) fail("settle_damping must be in [0, 1)");
+  if (confining_stress < 0) fail("confining_stress must be >= 0");
+  if (!(cleaning_fraction >= 0 && cleaning_fraction <= 1)) fail("cleaning_fraction must be in [0, 1]");
+  if (!(local_damping >= 0 && local_damping < 1)) fail("local_damping must be in [0, 1)");
+  if (!(timestep_safety > 0 && timestep_safety <= 1)) fail("timestep_safety must be in (0, 1]");
+  if (!(wall_modulus > 0)) fail("wall_modulus must be > 0");
+  if (!(pressure_method.dilation > 0 && pressure_method.dilation < 1)) fail("pressure.dilation must be in (0, 1)");
+  if (!(pressure_method.grid > 0 && pressure_method.grid <= pressure_method.dilation * 2))
+    fail("pressure.grid must be in (0, 2 x dilation]: a coarser grid cannot see the bridged gaps");
+  if (pressure_update_steps < 1) fail("pressure.update_steps must be >= 1");
+  if (!(output_interval > 0)) fail("output_interval must be > 0");
+  if (!(stop.duration > 0) && !(stop.cut_length > 0)) fail("stop: give a duration or a cut_length");
+  if (stop.duration < 0 || stop.cut_length < 0) fail("stop: duration and cut_length must be >= 0");
+  if (stop.duration > 0 && stop.duration < 20 * output_interval)
+    fail(fmt::format("stop.duration {:g} s gives fewer than 20 samples at output_interval {:g} s", stop.duration,
+                     output_interval));
+  if (stop.cut_length > 0 && start_offset + stop.cut_length + cutter_front_reach(cutter) + 2 * r_max > specimen.length)
+    fail(fmt::format("stop.cut_length {:g} m runs past the end of the {:g} m specimen (start at {:g} m)", stop.cut_length,
+                     specimen.length, start_offset));
+  if (stop.stderr_tolerance < 0) fail("stop.stderr_tolerance must be >= 0");
+  for (double t : snapshot_times)
+    if (t < 0 || (stop.duration > 0 && t > stop.duration))
+      fail(fmt::format("snapshot time {:g} s is outside the run [0, {:g}] s", t, stop.duration));
+  if (threads < 1) fail("threads must be >= 1");
+}
+
+std::string cut_recipe(const CutSetup& s) {
+  const Material& m = s.material;
+  const CutterGeometry& c = s.cutter;
+  std::string t = "cut-v1\n";
+  t += fmt::format("material {} rho {:.17g} Ec {:.17g} kr {:.17g} mu {:.17g} Eb {:.17g} kbr {:.17g} lambda {:.17g} "
+                   "st {:.17g} {:.17g} ss {:.17g} {:.17g} phi {:.17g} rmin {:.17g} ratio {:.17g} dist {} seed {}\n",
+                   m.name, m.bulk_density, m.contact_modulus, m.contact_stiffness_ratio, m.friction, m.bond_modulus,
+                   m.bond_stiffness_ratio, m.bond_radius_multiplier, m.tensile_strength_mean, m.tensile_strength_sd,
+                   m.shear_strength_mean, m.shear_strength_sd, m.bond_friction_angle, m.radius_min, m.radius_ratio,
+                   m.radius_distribution, m.seed);
+  t += fmt::format("specimen {:.17g} {:.17g} iso {:.17g} release {}\n", s.specimen.length, s.specimen.depth,
+                   s.specimen.isotropic_stress, s.specimen.release_steps);
+  t += fmt::format("cutter rake {:.17g} angle {:.17g} h {:.17g} l {:.17g} E {:.17g} kr {:.17g} mu {:.17g} m {:.17g}\n",
+                   c.back_rake, c.cutter_angle, c.height, c.length, c.contact_modulus, c.stiffness_ratio, c.friction,
+                   c.mass);
+  t += fmt::format("start {:.17g} ramp {:.17g} settle {:.17g} sdamp {:.17g} confine {:.17g} clean {:.17g}\n",
+                   s.start_offset, s.ramp_time, s.settle_time, s.settle_damping, s.confining_stress, s.cleaning_fraction);
+  t += fmt::format("numerics alpha {:.17g} safety {:.17g} wallE {:.17g} p {:.17g} {:.17g} {:.17g} every {} out {:.17g}\n",
+                   s.local_damping, s.timestep_safety, s.wall_modulus, s.pressure_method.dilation,
+                   s.pressure_method.grid, s.pressure_method.max_arc, s.pressure_update_steps, s.output_interval);
+  t += fmt::format("stop {:.17g} {:.17g} {:.17g} {:.17g}\n", s.stop.duration, s.stop.cut_length,
+                   s.stop.stderr_tolerance, s.stop.min_duration);
+  return t;
+}
+
+}  // namespace drillsim::dem::cutting

@@ -1,0 +1,74 @@
+#pragma once
+// Everything one cut needs, as plain data (read from a scene by cut_config.cpp; the table sweep
+// copies a base CutSetup and overrides force, speed, pressure and seed).
+//
+// The sequence (design: cutter_dem.md, "Cutting"):
+//   release   the bonded specimen relaxes between fixed walls (left, right, bottom), top free;
+//   settle    the cutter sits on the surface near the left end; the vertical force and the
+//             pressure are ramped up over `ramp_time` and held until `settle_time` (cutter damped);
+//   cut       t = 0: the horizontal velocity V(t) is imposed, F(t), P(t) follow their profiles;
+//             the cutter's vertical motion is dynamic (mass, F, the rock's reaction, the pressure).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/time_profile.hpp"
+#include "cutter_dem/cutting/cutter_geometry.hpp"
+#include "cutter_dem/cutting/surface_pressure.hpp"
+#include "cutter_dem/material/material.hpp"
+
+namespace drillsim::dem::cutting {
+
+struct SpecimenBox {
+  double length = 0.3;             // along the cut, m
+  double depth = 0.05;             // m
+  double isotropic_stress = 1e6;   // installed at genesis, Pa (about 1% of UCS)
+  long release_steps = 3000;       // relaxation after the bonds are made
+};
+
+struct CutStopRule {
+  double duration = 0.125;         // s of cutting (0: no limit)
+  double cut_length = 0.0;         // m travelled (0: no limit); the first limit reached stops
+  double stderr_tolerance = 0.0;   // > 0: stop once the mean depth's standard error / mean falls below
+  double min_duration = 0.02;      // s, before the tolerance rule may stop the run
+};
+
+struct CutSetup {
+  Material material;               // includes R_min and the seed
+  SpecimenBox specimen;
+  CutterGeometry cutter;
+  double start_offset = 0.02;      // m from the left wall to the tip at the start
+  TimeProfile force = TimeProfile::constant(1e6);    // F(t), vertical, downward, N/m
+  TimeProfile speed = TimeProfile::constant(2.0);    // V(t), horizontal, m/s
+  TimeProfile pressure = TimeProfile::constant(0.0); // P(t), bottomhole pressure, Pa
+  double ramp_time = 1e-3;         // s, F and P ramped from 0 in the settle phase
+  double settle_time = 2e-3;       // s, whole settle phase (ramp included)
+  double settle_damping = 0.7;     // local damping of the cutter while it settles (0..1)
+  double confining_stress = 0.0;   // Pa; > 0: the side walls are servo walls holding it
+  double cleaning_fraction = 0.0;  // of the fully debonded particles behind the cutter, removed
+  // Fidelity and numerics.
+  double local_damping = 0.7;      // α of the particles' local damping (PFC default)
+  double timestep_safety = 0.8;    // Δt = safety · critical
+  double wall_modulus = 83e9;      // specimen walls' contact modulus, Pa (k_n = modulus · t)
+  PressureSettings pressure_method;
+  long pressure_update_steps = 100; // steps between surface/pressure updates
+  double output_interval = 2e-5;   // s between time-series samples
+  std::vector<double> snapshot_times;  // s of cutting at which particle snapshots are kept
+  CutStopRule stop;
+  int threads = 1;                 // OpenMP threads inside this run (results do not depend on it)
+
+  /// Throws InputError naming the field for an impossible or unstable combination.
+  void validate() const;
+};
+
+/// Canonical text of everything that decides the result except F, V and P (material, specimen,
+/// cutter, numerics, stop rule): the table sweep hashes it with its grid.
+std::string cut_recipe(const CutSetup& s);
+
+}  // namespace drillsim::dem::cutting
+
+namespace drillsim::dem::cutting {
+/// A lower estimate of the run's timestep (smallest grain, six stiff neighbours), s: used to
+/// refuse profiles the DEM cannot resolve before any work starts.
+double estimated_timestep(const CutSetup& s);
+}  // namespace drillsim::dem::cutting

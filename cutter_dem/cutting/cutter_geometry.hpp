@@ -1,0 +1,64 @@
+#pragma once
+// The PDC cutter as a rigid polygon (2D section in the cutting plane; x along the cut, y up).
+//
+// The diamond face leans FORWARD over the cut by the back-rake angle θ measured from the vertical
+// (a negative rake, as on a PDC bit): from the tip T the face runs up along f = (sin θ, cos θ), its
+// outward normal (cos θ, −sin θ) looks forward and down into the rock. The flank leaves the tip at the
+// cutter angle β from the face (β = 90° for a cylinder, whose side is square to its face): for β = 90°
+// it rises behind the tip at the clearance angle θ. The section is the parallelogram T, face top
+// A = T + (H / cos θ) f, back top, back bottom B = T + L g (g the flank direction): for β = 90° the
+// section of a cylinder of diameter H / cos θ and length L. The cutter does not rotate.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cutter_dem/engine/walls.hpp"
+
+namespace drillsim::dem {
+class World;
+}
+
+namespace drillsim::dem::cutting {
+
+struct Point { double x = 0, y = 0; };
+
+struct CutterGeometry {
+  double back_rake = 0.349066;     // θ, rad (20°), from the vertical
+  double cutter_angle = 1.570796;  // β, rad (90°), between the face and the flank
+  double height = 0.013;           // vertical height of the face, m
+  double length = 0.013;           // length of the flank (along the cylinder), m
+  // Contact with the rock (k_n = modulus · t for a disk against the cutter; k_s = k_n/κ).
+  double contact_modulus = 160e9;  // Pa
+  double stiffness_ratio = 3.8;    // κ
+  double friction = 0.4;           // μ between cutter and rock (a DEM value; measured PDC-rock 0.07-0.15)
+  double mass = 2.5;               // kg per metre of thickness (the cutter's section × density)
+
+  /// Empty when valid, else a sentence naming the bad field.
+  std::string check() const;
+};
+
+/// The polygon's vertices, counter-clockwise, tip first: tip, face top, back top, back bottom.
+std::array<Point, 4> cutter_outline(const CutterGeometry& g, Point tip);
+
+/// How far the section reaches ahead of the tip (the face top leans forward), m.
+double cutter_front_reach(const CutterGeometry& g);
+
+/// Indices of the cutter's body and walls in a world.
+struct CutterHandle {
+  std::size_t body = 0;
+  std::array<std::size_t, 4> walls{};  // edges tip→face top (face), →back top, →back bottom, →tip (flank)
+  Point tip0;                          // tip position when the cutter was added, m
+};
+
+/// Adds the cutter to `world` as a rigid body of four walls with its tip at `tip`: vertical motion
+/// dynamic (its mass, an applied force, the rock's reaction), horizontal velocity prescribed.
+CutterHandle add_cutter(World& world, const CutterGeometry& g, Point tip);
+
+/// The tip's current position.
+Point cutter_tip(const World& world, const CutterHandle& h);
+
+/// Sets the cutter's prescribed horizontal velocity (body and walls, so that the walls' contact
+/// velocities and work use it in the next step).
+void set_cutter_horizontal_velocity(World& world, const CutterHandle& h, double vx);
+
+}  // namespace drillsim::dem::cutting

@@ -1,0 +1,48 @@
+#include "cutter_dem/sweep/table_sweep.hpp"
+
+#include <fmt/format.h>
+
+#include "cutter_dem/cutting/cut_run.hpp"
+
+namespace drillsim::dem {
+
+std::string table_recipe(const TableSweepSetup& s) {
+  std::string r = "drillsim surrogate table recipe v1\n";
+  r += cutting::cut_recipe(s.base);
+  for (const auto& a : s.plan.axes) {
+    r += fmt::format("axis {}:", a.name);
+    for (double v : a.values) r += fmt::format(" {:.17g}", v);
+    r += "\n";
+  }
+  r += fmt::format("realisations {}\nbase_seed {}\n", s.plan.realisations, s.plan.base_seed);
+  return r;
+}
+
+std::filesystem::path table_work_dir(const TableSweepSetup& s, const std::string& hash) {
+  if (!s.work_dir.empty()) return s.work_dir;
+  return s.output.parent_path() / fmt::format("{}.runs-{}", s.output.filename().string(), hash);
+}
+
+RunRecord run_table_case(const cutting::CutSetup& base, const SweepRun& run) {
+  cutting::CutSetup s = base;
+  s.force = TimeProfile::constant(run.coords[0]);
+  s.speed = TimeProfile::constant(run.coords[1]);
+  s.pressure = TimeProfile::constant(run.coords.size() > 2 ? run.coords[2] : 0.0);
+  s.material.seed = run.seed;
+  s.threads = 1;  // the sweep runs one case per core
+  s.snapshot_times.clear();
+  s.validate();
+  const cutting::CutResult res = cutting::run_cut(s);
+  const cutting::CutFigures& f = res.figures;
+  RunRecord rec;
+  rec.mean_cut_depth_m = f.mean_cut_depth_m;
+  rec.mean_cut_depth_stderr_m = f.mean_cut_depth_stderr_m;
+  rec.mean_horizontal_force_N_per_m = f.mean_horizontal_force_N_per_m;
+  rec.mean_horizontal_force_stderr_N_per_m = f.mean_horizontal_force_stderr_N_per_m;
+  rec.cracks_tensile = f.cracks_tensile;
+  rec.cracks_shear = f.cracks_shear;
+  rec.particle_steps_per_second = res.particle_steps_per_second;
+  return rec;
+}
+
+}  // namespace drillsim::dem

@@ -1,0 +1,31 @@
+#pragma once
+// A surrogate table made by sweeping the single-cutter DEM over (F, V, BHP): the base cut, the
+// grid, the realisations, where the table goes. See docs/surrogate_table.md ("Making a table").
+#include <filesystem>
+#include <string>
+
+#include "cutter_dem/cutting/cut_setup.hpp"
+#include "cutter_dem/sweep/run_record.hpp"
+#include "cutter_dem/sweep/sweep_plan.hpp"
+
+namespace drillsim::dem {
+
+struct TableSweepSetup {
+  cutting::CutSetup base;            // every knob of the cut except F, V, P and the seed
+  SweepPlan plan;                    // axes force_N_per_m, speed_m_per_s, bhp_Pa; realisations; seed
+  std::filesystem::path output;      // the table file
+  std::filesystem::path work_dir;    // finished runs (resume); empty: next to the output
+};
+
+/// The recipe: the base cut's canonical text (cut_recipe), the grid and the seeds. Its hash names
+/// the table; any change of any input changes it, and nothing else does.
+std::string table_recipe(const TableSweepSetup& s);
+
+/// The folder holding the finished runs of this recipe (work_dir, or "<output>.runs-<hash>").
+std::filesystem::path table_work_dir(const TableSweepSetup& s, const std::string& hash);
+
+/// One run: the base cut at the run's (F, V, P) with constant profiles and the run's specimen seed,
+/// single-threaded, no snapshots. Throws SimulationError when the cut fails.
+RunRecord run_table_case(const cutting::CutSetup& base, const SweepRun& run);
+
+}  // namespace drillsim::dem

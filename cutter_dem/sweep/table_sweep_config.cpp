@@ -1,0 +1,46 @@
+#include "cutter_dem/sweep/table_sweep_config.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/grid_config.hpp"
+#include "cutter_dem/cutting/cut_config.hpp"
+
+namespace drillsim::dem {
+
+TableSweepSetup read_table_sweep(const Config& root) {
+  TableSweepSetup s;
+  s.output = root.path("output", false);
+  if (s.output.extension() != ".h5") root.fail("output", "the table file must end in .h5");
+  const Config cut = root.child_or_include("cut");
+  if (cut.has("scene")) {
+    const std::string kind = cut.string("scene");
+    if (kind != "cut") cut.fail("scene", fmt::format("the base of a table must be a cut scene, not '{}'", kind));
+  }
+  s.base = cutting::read_cut_setup(cut);
+
+  const Config grid = root.child("grid");
+  s.plan.axes.push_back({table_axis::force, read_grid(grid, "force", Quantity::ForcePerLength, Bounds::positive())});
+  s.plan.axes.push_back({table_axis::speed, read_grid(grid, "speed", Quantity::Speed, Bounds::positive())});
+  s.plan.axes.push_back({table_axis::bhp, grid.has("bhp")
+                                              ? read_grid(grid, "bhp", Quantity::Pressure, Bounds::non_negative())
+                                              : std::vector<double>{0.0}});
+  // Every grid point must be a cut the DEM can run: check the extremes now, before any work.
+  for (double f : {s.plan.axes[0].min(), s.plan.axes[0].max()}) {
+    cutting::CutSetup probe = s.base;
+    probe.force = TimeProfile::constant(f);
+    probe.speed = TimeProfile::constant(s.plan.axes[1].min());
+    probe.pressure = TimeProfile::constant(s.plan.axes[2].max());
+    try {
+      probe.validate();
+    } catch (const InputError& e) {
+      grid.fail("force", fmt::format("the grid point F = {:g} N/m cannot be run: {}", f, e.what()));
+    }
+  }
+  s.plan.realisations = static_cast<int>(root.integer("realisations", 1, Bounds::closed(1, 1000)));
+  s.plan.base_seed = static_cast<std::uint64_t>(root.integer("seed", 1, Bounds::non_negative()));
+  if (root.has("work_dir")) s.work_dir = root.path("work_dir", false);
+  return s;
+}
+
+}  // namespace drillsim::dem

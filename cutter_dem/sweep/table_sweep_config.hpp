@@ -1,0 +1,20 @@
+#pragma once
+// Reads a `table` scene (docs/surrogate_table.md, "Making a table"):
+//
+//   scene: table
+//   output: ../../tables/carthage_coarse.h5      # the table file (relative to the scene file)
+//   cut:                                          # the base cut: the keys of a `cut` scene, inline or a file;
+//     ...                                         # its loading's force, speed and pressure are replaced
+//   grid:                                         # by each grid point's values
+//     force: {from: 0.25 MN/m, to: 2 MN/m, points: 4, spacing: log}
+//     speed: [1 m/s, 2 m/s, 4 m/s]
+//     bhp: [0 MPa, 20 MPa]
+//   realisations: 1                               # specimen seeds per grid point
+//   seed: 1                                       # base seed the realisations' seeds derive from
+//   work_dir: optional folder for the finished runs (default: next to the table)
+#include "core/config.hpp"
+#include "cutter_dem/sweep/table_sweep.hpp"
+
+namespace drillsim::dem {
+TableSweepSetup read_table_sweep(const Config& root);
+}  // namespace drillsim::dem
