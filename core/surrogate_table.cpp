@@ -4,6 +4,7 @@
 #include <limits>
 #include <set>
 
+#include <H5Cpp.h>
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -233,6 +234,15 @@ void SurrogateTable::write(const fs::path& file) const {
 // ---- reading ---------------------------------------------------------------------------------
 
 SurrogateTable SurrogateTable::read(const fs::path& file) {
+  try {
+    return read_checked(file);
+  } catch (const H5::Exception& e) {
+    throw InputError(fmt::format("{}: not a usable surrogate table: HDF5 could not read it ({} {})", file.string(),
+                                 e.getFuncName(), e.getDetailMsg()));
+  }
+}
+
+SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
   const h5::Reader r(file);
   const std::string name = file.string();
   auto bad = [&](const std::string& what) { return InputError(fmt::format("{}: not a usable surrogate table: {}", name, what)); };

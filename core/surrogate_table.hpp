@@ -117,6 +117,7 @@ class SurrogateTable {
 
  private:
   void check_flat(std::size_t flat) const;
+  static SurrogateTable read_checked(const std::filesystem::path& file);
   std::vector<TableAxis> axes_;
   std::vector<std::size_t> strides_;
   std::vector<double> depth_, depth_std_, horizontal_, horizontal_std_;

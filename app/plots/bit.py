@@ -150,7 +150,9 @@ def operating_curves(out, layouts):
                     ax[0].plot(x, s["settled_rop_m_per_h"][idx], "--", color=col, label=lab + " (settled)")
                 ax[1].plot(x, s["mse_rotary_Pa"][idx] / 1e6, "-o", ms=3, color=col, label=lab + " MSE rotary")
                 ax[1].plot(x, s["mse_teale_Pa"][idx] / 1e6, ":", color=col, label=lab + " MSE Teale")
-                ax[2].plot(x, s["tob_N_m"][idx] / 1e3, "-o", ms=3, color=col, label=lab)
+                ax[2].plot(x, s["tob_N_m"][idx] / 1e3, "-o", ms=3, color=col, label=lab + " (as loaded)")
+                if np.isfinite(s["settled_tob_N_m"][idx]).all():
+                    ax[2].plot(x, s["settled_tob_N_m"][idx] / 1e3, "--", color=col, label=lab + " (settled)")
         ax[0].set_ylabel("ROP (m/h)")
         ax[1].set_ylabel("MSE (MPa)")
         ax[2].set_ylabel("torque on bit (kN m)")
@@ -159,8 +161,8 @@ def operating_curves(out, layouts):
             a.grid(alpha=0.3)
             a.set_xlim(left=0)
             a.set_ylim(bottom=0)
-        ax[0].legend(fontsize=7)
-        ax[1].legend(fontsize=7)
+        for a in ax:
+            a.legend(fontsize=7)
         ax[0].set_title("rate of penetration")
         ax[1].set_title("mechanical specific energy")
         ax[2].set_title("torque")
