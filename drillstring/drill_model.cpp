@@ -22,15 +22,16 @@ DrillModel::DrillModel(const DrillSetup& setup, const BitResponse& bit)
     lay_.block = k++;
     lay_.feed = k++;
   }
+  lay_.first_node = k;
+  lay_.nodes = n;
+  lay_.hole = k + 2 * n;
+  k = lay_.hole + 1 + 2 * n;
   if (setup_.top_drive.mode == TopDrive::Mode::PiMotor) {
     lay_.motor_angle = k++;
     lay_.motor_speed = k++;
     lay_.motor_torque = k++;
   }
-  lay_.first_node = k;
-  lay_.nodes = n;
-  lay_.hole = k + 4 * n;
-  lay_.size = lay_.hole + 1;
+  lay_.size = k;
   if (setup_.vard.active || chain_.vard_element >= 0) {
     vard_a_ = chain_.vard_element;
     vard_b_ = chain_.vard_element + 1;

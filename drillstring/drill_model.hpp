@@ -3,10 +3,13 @@
 // flows and the steady drilling state. Pure functions of (t, y) given the setup, so each can be
 // tested alone; drill_simulation.cpp hands them to CVODE.
 //
-// State ordering keeps the Jacobian banded: the surface controller states first (they couple to
-// node 0 only), then each node's (u, v, θ, ω) interleaved, then the hole bottom h (couples to the
-// bit node only). u is the axial displacement, positive downwards, from the unstressed string
-// hanging with its top at the rotary table; θ the rotation, positive in the drilling direction.
+// State ordering keeps the Jacobian narrow-banded: the axial controller states (coupled to node 0
+// axially), the axial (u, v) of nodes 0 → n, the hole bottom h, the torsional (θ, ω) of nodes n → 0
+// (reversed, so that the bit's axial and torsional states, which the bit law couples, sit side by
+// side), then the motor states (coupled to node 0 in torsion). Bandwidths: 3 above, 4 below — narrower
+// than interleaving (u, v, θ, ω) per node (4 and 5), which the band LU and solves pay for per step.
+// u is the axial displacement, positive downwards, from the unstressed string hanging with its top
+// at the rotary table; θ the rotation, positive in the drilling direction.
 #include <array>
 #include <functional>
 
@@ -22,14 +25,14 @@ struct StateLayout {
   int motor_angle = -1;   // θ_m (rad), PI motor
   int motor_speed = -1;   // ω_m (rad/s)
   int motor_torque = -1;  // integral state of the speed controller: torque it has learnt (N m)
-  int first_node = 0;
+  int first_node = 0;      // index of u_0
   int nodes = 0;
   int hole = 0;           // h, hole bottom (m)
   int size = 0;
-  int u(int j) const { return first_node + 4 * j; }
-  int v(int j) const { return first_node + 4 * j + 1; }
-  int th(int j) const { return first_node + 4 * j + 2; }
-  int w(int j) const { return first_node + 4 * j + 3; }
+  int u(int j) const { return first_node + 2 * j; }
+  int v(int j) const { return first_node + 2 * j + 1; }
+  int th(int j) const { return hole + 1 + 2 * (nodes - 1 - j); }
+  int w(int j) const { return hole + 2 + 2 * (nodes - 1 - j); }
 };
 
 /// What a person wants to see at one instant.

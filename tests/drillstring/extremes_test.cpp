@@ -62,8 +62,8 @@ TEST(Extremes, TwoThousandElements) {
   const DrillModel model(s.setup, *bit);
   ASSERT_GE(model.chain().elements(), 2000);
   DrillResult r = simulate(model);
-  EXPECT_EQ(r.stats.upper_bandwidth, 4);
-  EXPECT_EQ(r.stats.lower_bandwidth, 5);
+  EXPECT_EQ(r.stats.upper_bandwidth, 3);
+  EXPECT_EQ(r.stats.lower_bandwidth, 4);
   EXPECT_NEAR(drill_figures(model, r).wob_mean, 80e3, 0.05 * 80e3);
 }
 

@@ -19,7 +19,8 @@ void check_jacobian(const std::vector<std::string>& overrides) {
   std::vector<double> y(N), f0(N), f1(N);
   model.initial_state(y.data());
   // disturb every state a little (keeps the bit on bottom: penetration ~ 30 µm)
-  for (int i = 0; i < N; ++i) y[i] += 1e-7 * std::sin(1.0 + i) + (i >= model.layout().first_node && (i - model.layout().first_node) % 4 == 3 ? 0.5 * std::cos(i) : 0.0);
+  for (int i = 0; i < N; ++i) y[i] += 1e-7 * std::sin(1.0 + i) + 0.0;
+  for (int j = 0; j < model.layout().nodes; ++j) y[model.layout().w(j)] += 0.5 * std::cos(j);
   const double t = 0.0123;
   std::map<std::pair<int, int>, double> J;
   model.jacobian(t, y.data(), [&](int i, int j, double v) { J[{i, j}] += v; });
