@@ -5,9 +5,11 @@
 // on the synthetic Carthage table shipped in tables/ (the table's size, not its values, sets the cost).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 
+#include "bit_model/bit_layout_config.hpp"
 #include "bit_model/bit_model.hpp"
 #include "bit_model/layout_generator.hpp"
 #include "bit_model/response_surface.hpp"
@@ -105,4 +107,60 @@ void BM_ResponseSurface1000(benchmark::State& st) {
 }
 BENCHMARK(BM_ResponseSurface1000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
 
+}  // namespace
+
+namespace {
+// The ring-count and interpolation knobs on the fidelity reference case (design/fidelity.md: a `bit`
+// case of the 8.5 in bit): ROP, TOB and the settled ROP against the finest setting (K = 4800, cubic),
+// with the cost in the benchmark's time column.
+BitLayout reference_layout() {
+  const Config c = Config::load(std::filesystem::path(DRILLSIM_SOURCE_DIR) / "configs/bits/pdc_8.5in_6blade.yaml");
+  return read_bit_layout(c);
+}
+struct Figures {
+  double rop, tob, settled_rop;
+};
+BitModel reference_model(std::size_t K, InterpolationScheme scheme) {
+  BitModelOptions o;
+  o.rings = K;
+  o.scheme = scheme;
+  std::vector<TableSpec> t;
+  t.push_back({shipped_table(), std::nullopt});
+  return BitModel(reference_layout(), std::move(t), o);
+}
+Figures reference_figures(BitModel& m) {
+  const OperatingPoint op{60e3, 120, 20e6};
+  const BitState s = m.evaluate(op, m.as_loaded_forces(op.wob));
+  const SettleResult r = settle_forces(m, op);
+  const BitState ss = m.evaluate(op, r.forces);
+  return {s.rop, s.tob, ss.rop};
+}
+// Time: one as-loaded evaluation plus one settled solve and its evaluation.
+void BM_RingFidelity(benchmark::State& st) {
+  static const Figures finest = [] {
+    BitModel m = reference_model(4800, InterpolationScheme::monotone_cubic);
+    return reference_figures(m);
+  }();
+  BitModel m = reference_model(static_cast<std::size_t>(st.range(0)),
+                               st.range(1) ? InterpolationScheme::monotone_cubic : InterpolationScheme::multilinear);
+  Figures f{};
+  for (auto _ : st) {
+    f = reference_figures(m);
+    benchmark::ClobberMemory();
+  }
+  st.counters["rop_m_per_h"] = f.rop * 3600;
+  st.counters["rop_err_pct"] = 100 * std::abs(f.rop / finest.rop - 1);
+  st.counters["tob_err_pct"] = 100 * std::abs(f.tob / finest.tob - 1);
+  st.counters["settled_rop_err_pct"] = 100 * std::abs(f.settled_rop / finest.settled_rop - 1);
+}
+BENCHMARK(BM_RingFidelity)
+    ->Args({25, 0})
+    ->Args({50, 0})
+    ->Args({150, 0})
+    ->Args({600, 0})
+    ->Args({2400, 0})
+    ->Args({50, 1})
+    ->Args({150, 1})
+    ->Args({600, 1})
+    ->Unit(benchmark::kMillisecond);
 }  // namespace
