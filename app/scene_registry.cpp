@@ -12,6 +12,7 @@ const std::map<std::string, SceneFactory>& registry() {
       {"drill", make_drill_scene},
       {"dem_benchmark", make_dem_benchmark_scene},
       {"ucs", make_ucs_scene},
+      {"calibrate", make_calibrate_scene},
       {"bit", make_bit_scene},
       {"synthetic_table", make_synthetic_table_scene},
   };

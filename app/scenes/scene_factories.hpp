@@ -8,6 +8,7 @@ namespace drillsim::app {
 std::unique_ptr<Scene> make_drill_scene(const Config& root);
 std::unique_ptr<Scene> make_dem_benchmark_scene(const Config& root);
 std::unique_ptr<Scene> make_ucs_scene(const Config& root);
+std::unique_ptr<Scene> make_calibrate_scene(const Config& root);
 std::unique_ptr<Scene> make_bit_scene(const Config& root);
 std::unique_ptr<Scene> make_synthetic_table_scene(const Config& root);
 }  // namespace drillsim::app

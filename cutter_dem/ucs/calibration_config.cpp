@@ -1,0 +1,56 @@
+#include "cutter_dem/ucs/calibration_config.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace drillsim::dem {
+
+CalibrationScene read_calibration_scene(const Config& root) {
+  CalibrationScene c;
+  c.ucs = read_ucs_scene(root);
+  const Config t = root.child_or_empty("targets");
+  c.targets.youngs_modulus = t.quantity("youngs_modulus", Quantity::Pressure, 76e9, Bounds::positive());
+  c.targets.poisson_ratio = t.number("poisson_ratio", 0.29, Bounds{0.0, 0.5, true, true});
+  c.targets.ucs = t.quantity("ucs", Quantity::Pressure, 100e6, Bounds::positive());
+  c.targets.tolerance = t.number("tolerance", 0.03, Bounds{0.0, 0.5, true, false});
+  c.targets.max_iterations = static_cast<int>(t.integer("max_iterations", 8, Bounds::closed(1, 50)));
+  return c;
+}
+
+void fill_calibration_summary(Summary& s, const CalibrationResult& r, const CalibrationTargets& t) {
+  const Material& m = r.material;
+  s.set("calibration_converged", r.converged);
+  s.set("calibration_iterations", r.steps.size());
+  s.set("target_youngs_modulus_Pa", t.youngs_modulus);
+  s.set("target_poisson_ratio", t.poisson_ratio);
+  s.set("target_ucs_Pa", t.ucs);
+  const CalibrationStep& last = r.steps.back();
+  s.set("modulus_factor", last.modulus_factor);
+  s.set("strength_factor", last.strength_factor);
+  s.set("stiffness_ratio_factor", last.stiffness_ratio_factor);
+  s.set("found_contact_modulus_Pa", m.contact_modulus);
+  s.set("found_bond_modulus_Pa", m.bond_modulus);
+  s.set("found_contact_stiffness_ratio", m.contact_stiffness_ratio);
+  s.set("found_bond_stiffness_ratio", m.bond_stiffness_ratio);
+  s.set("found_tensile_strength_mean_Pa", m.tensile_strength_mean);
+  s.set("found_tensile_strength_sd_Pa", m.tensile_strength_sd);
+  s.set("found_shear_strength_mean_Pa", m.shear_strength_mean);
+  s.set("found_shear_strength_sd_Pa", m.shear_strength_sd);
+}
+
+std::string material_yaml(const Material& m) {
+  return fmt::format(
+      "# calibrated by drillsim `scene: calibrate` (moduli, strengths and stiffness ratios scaled)\n"
+      "name: {}_calibrated\nbulk_density: {} kg/m3\ncontact:\n  modulus: {:.6g} GPa\n  stiffness_ratio: {:.6g}\n"
+      "  friction: {}\nbond:\n  modulus: {:.6g} GPa\n  stiffness_ratio: {:.6g}\n  radius_multiplier: {}\n"
+      "  tensile_strength_mean: {:.6g} MPa\n  tensile_strength_sd: {:.6g} MPa\n  shear_strength_mean: {:.6g} MPa\n"
+      "  shear_strength_sd: {:.6g} MPa\n  friction_angle: {:.6g} deg\ngrains:\n  radius_min: {:.6g} mm\n"
+      "  radius_ratio: {}\n  distribution: {}\nseed: {}\n",
+      m.name, m.bulk_density, m.contact_modulus / 1e9, m.contact_stiffness_ratio, m.friction, m.bond_modulus / 1e9,
+      m.bond_stiffness_ratio, m.bond_radius_multiplier, m.tensile_strength_mean / 1e6, m.tensile_strength_sd / 1e6,
+      m.shear_strength_mean / 1e6, m.shear_strength_sd / 1e6, m.bond_friction_angle * 180.0 / M_PI,
+      m.radius_min * 1e3, m.radius_ratio, m.radius_distribution, m.seed);
+}
+
+}  // namespace drillsim::dem
