@@ -15,6 +15,7 @@ const std::map<std::string, SceneFactory>& registry() {
       {"calibrate", make_calibrate_scene},
       {"bit", make_bit_scene},
       {"synthetic_table", make_synthetic_table_scene},
+      {"cut", make_cut_scene},
   };
   return r;
 }

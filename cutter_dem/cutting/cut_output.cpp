@@ -25,6 +25,7 @@ std::vector<Column> columns_of(const CutSeries& s) {
           {"applied_force_N_per_m", &s.applied_force_N_per_m},
           {"speed_m_per_s", &s.speed_m_per_s},
           {"pressure_Pa", &s.pressure_Pa},
+          {"pressure_force_on_cutter_y_N_per_m", &s.pressure_force_on_cutter_y_N_per_m},
           {"work_horizontal_J_per_m", &s.work_horizontal_J_per_m},
           {"work_vertical_J_per_m", &s.work_vertical_J_per_m},
           {"cracks_tensile", &s.cracks_tensile},

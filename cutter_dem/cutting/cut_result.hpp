@@ -20,6 +20,7 @@ struct CutSeries {
   std::vector<double> running_mean_depth_m;    // C̄(t) = (1/t) ∫₀ᵗ C dt
   std::vector<double> force_horizontal_N_per_m, force_vertical_N_per_m;  // averaged over the interval
   std::vector<double> applied_force_N_per_m, speed_m_per_s, pressure_Pa;
+  std::vector<double> pressure_force_on_cutter_y_N_per_m;  // the fluid's push on the wetted face and flank
   std::vector<double> work_horizontal_J_per_m, work_vertical_J_per_m;    // ME split, from t = 0
   std::vector<double> cracks_tensile, cracks_shear, bonds_left, particles_removed;
   // The rock's energy account since the cutter was placed (J/m).

@@ -167,8 +167,10 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   auto update_pressure = [&](double p) {
     if (!pressurised) return;
     const auto outline = cutter_outline(s.cutter, cutter_tip(w, cutter));
-    const std::vector<Point> poly(outline.begin(), outline.end());
-    const PressureForces pf = compute_pressure_forces(w.particles(), fluid, p, r_min, s.pressure_method, &poly);
+    CutterSurface surf;
+    surf.outline.assign(outline.begin(), outline.end());
+    surf.wettable = {true, false, false, true};  // face and flank; top and back sit in the bit body
+    const PressureForces pf = compute_pressure_forces(w.particles(), fluid, p, r_min, s.pressure_method, &surf);
     Particles& P = w.particles();
     P.fext_x = pf.fx;
     P.fext_y = pf.fy;
@@ -258,6 +260,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     S.applied_force_N_per_m.push_back(s.force(t));
     S.speed_m_per_s.push_back(s.speed(t));
     S.pressure_Pa.push_back(s.pressure(t));
+    S.pressure_force_on_cutter_y_N_per_m.push_back(pc_y);
     S.work_horizontal_J_per_m.push_back(work_h);
     S.work_vertical_J_per_m.push_back(work_v);
     double tens = 0, shear = 0;

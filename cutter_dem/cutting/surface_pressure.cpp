@@ -66,7 +66,8 @@ Intervals exposed_arcs(Intervals& covered) {
 }  // namespace
 
 PressureForces compute_pressure_forces(const Particles& P, const FluidBox& box, double p, double r_min,
-                                       const PressureSettings& st, const std::vector<Point>* cutter) {
+                                       const PressureSettings& st, const CutterSurface* cutter_surface) {
+  const std::vector<Point>* cutter = cutter_surface ? &cutter_surface->outline : nullptr;
   const std::size_t n = P.size();
   PressureForces out;
   out.fx.assign(n, 0.0);
@@ -220,6 +221,7 @@ PressureForces compute_pressure_forces(const Particles& P, const FluidBox& box, 
   if (cutter && !cutter->empty()) {
     const std::size_t nv = cutter->size();
     for (std::size_t e = 0; e < nv; ++e) {
+      if (!cutter_surface->wettable.empty() && !cutter_surface->wettable[e]) continue;
       const Point a = (*cutter)[e], b = (*cutter)[(e + 1) % nv];
       const double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
       if (len <= 0) continue;

@@ -46,9 +46,17 @@ struct PressureForces {
   std::size_t wetted_particles = 0;
 };
 
-/// The pressure forces for pressure `p` (Pa) on the particles and, when `cutter` is given (its
-/// counter-clockwise outline), on the cutter. `r_min` sets h and g.
+/// The cutter as the fluid sees it: its counter-clockwise outline, and which edges may be wetted
+/// (edge e runs from vertex e to e + 1). The PDC cutter's face and flank meet the fluid; its top and
+/// back are held in the bit body, whose hydrostatic load is part of the prescribed force.
+struct CutterSurface {
+  std::vector<Point> outline;
+  std::vector<bool> wettable;  // empty: all edges
+};
+
+/// The pressure forces for pressure `p` (Pa) on the particles and, when `cutter` is given, on the
+/// cutter. The cutter is solid for the fluid whatever its wettable edges. `r_min` sets h and g.
 PressureForces compute_pressure_forces(const Particles& particles, const FluidBox& box, double p, double r_min,
-                                       const PressureSettings& settings, const std::vector<Point>* cutter);
+                                       const PressureSettings& settings, const CutterSurface* cutter);
 
 }  // namespace drillsim::dem::cutting

@@ -1,0 +1,19 @@
+# The reference cut at 20 MPa bottomhole pressure: 13 mm PDC cutter, 1 MN/m, 2 m/s,
+# Carthage limestone (R_min 1 mm), 300 x 50 mm specimen, 0.125 s of cutting.
+#   drillsim run configs/scenes/cut_carthage_bhp20.yaml --out out/cut_bhp20
+scene: cut
+fidelity: default            # coarse | default | fine (R_min, specimen, duration, timestep safety)
+material: ../materials/carthage_limestone.yaml
+specimen:
+  length: 300 mm
+  depth: 50 mm
+  radius_min: 1 mm
+cutter: ../cutters/pdc_13mm_20deg.yaml
+loading:
+  force: 1 MN/m
+  speed: 2 m/s
+  pressure: 20 MPa
+stop:
+  duration: 0.125 s
+output:
+  snapshot_times: [0 s, 0.03 s, 0.0625 s, 0.125 s]

@@ -1,0 +1,19 @@
+# A VARD cut: the reference cut with the force F0 (1 + 0.2 sin 2 pi 300 t), F0 = 1 MN/m, 2 m/s, no BHP,
+# Carthage limestone (R_min 1 mm), 300 x 50 mm specimen, 0.125 s of cutting.
+#   drillsim run configs/scenes/cut_carthage_vard300.yaml --out out/cut_vard300
+scene: cut
+fidelity: default            # coarse | default | fine (R_min, specimen, duration, timestep safety)
+material: ../materials/carthage_limestone.yaml
+specimen:
+  length: 300 mm
+  depth: 50 mm
+  radius_min: 1 mm
+cutter: ../cutters/pdc_13mm_20deg.yaml
+loading:
+  force: {mean: 1 MN/m, amplitude: 0.2, frequency: 300 Hz}
+  speed: 2 m/s
+  pressure: 0 MPa
+stop:
+  duration: 0.125 s
+output:
+  snapshot_times: [0 s, 0.03 s, 0.0625 s, 0.125 s]

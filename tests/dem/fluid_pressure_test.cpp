@@ -1,0 +1,147 @@
+// Bottomhole pressure on the rock surface (cutter_dem/cutting/surface_pressure.hpp):
+//   - a flat, undisturbed pressurised surface carries exactly the pressure, and the vertical stress
+//     beneath it (here at the bottom wall, after equilibrium) equals the pressure;
+//   - the fluid does not enter the pores of intact rock (only the top row is wetted);
+//   - a fully detached fragment surrounded by fluid, with or without an internal pore, feels no net push;
+//   - a cutter surrounded by fluid feels no net push either.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cutter_dem/cutting/surface_pressure.hpp"
+#include "cutter_dem/engine/world.hpp"
+
+namespace drillsim::dem::cutting {
+
+namespace {
+
+constexpr double kR = 1e-3;
+
+struct Lattice {
+  std::vector<double> x, y;
+  std::vector<int> row;
+};
+
+/// A hexagonal packing of touching disks of radius kR: `rows` rows, full rows of n disks from
+/// x = x0 + R, offset rows of n − 1 between them; row 0 at the bottom.
+Lattice hex(int n, int rows, double x0, double y0, bool skip_centre = false) {
+  Lattice l;
+  const double dy = std::sqrt(3.0) * kR;
+  for (int j = 0; j < rows; ++j) {
+    const bool offset = j % 2 == 1;
+    for (int i = 0; i < (offset ? n - 1 : n); ++i) {
+      if (skip_centre && j == rows / 2 && i == n / 2) continue;
+      l.x.push_back(x0 + kR + 2 * kR * i + (offset ? kR : 0.0));
+      l.y.push_back(y0 + kR + dy * j);
+      l.row.push_back(j);
+    }
+  }
+  return l;
+}
+
+Particles particles_of(const Lattice& l) {
+  Particles p;
+  for (std::size_t k = 0; k < l.x.size(); ++k) p.add(static_cast<ParticleId>(k), l.x[k], l.y[k], kR, 2650.0);
+  return p;
+}
+
+}  // namespace
+
+TEST(FluidPressure, FlatSurfaceCarriesExactlyThePressureAndStaysOutOfThePores) {
+  const int n = 20, rows = 9;  // odd: the top row is a full row
+  const Lattice l = hex(n, rows, 0.0, 0.0);
+  const Particles p = particles_of(l);
+  const double width = 2 * kR * n, p0 = 10e6;
+  const FluidBox box{0.0, width, 0.0, 0.03};
+  const PressureForces f = compute_pressure_forces(p, box, p0, kR, PressureSettings{}, nullptr);
+  double fy = 0, fx = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    fx += f.fx[k];
+    fy += f.fy[k];
+    if (l.row[k] < rows - 1) EXPECT_EQ(f.fx[k], 0.0) << "pore entry at particle " << k << " row " << l.row[k];
+    if (l.row[k] < rows - 1) EXPECT_EQ(f.fy[k], 0.0) << "pore entry at particle " << k << " row " << l.row[k];
+  }
+  EXPECT_EQ(f.wetted_particles, static_cast<std::size_t>(n));
+  EXPECT_NEAR(fy / width, -p0, 1e-9 * p0);  // the wetted arcs project onto the whole width
+  EXPECT_NEAR(fx / width, 0.0, 1e-9 * p0);
+
+  // In equilibrium the stress just beneath the surface is carried down to the bottom wall.
+  WorldSettings ws;
+  ws.local_damping = 0.7;
+  World w(ws);
+  ContactModel m;
+  m.modulus = 50e9;
+  m.friction = 0.0;
+  w.set_contact_model(m);
+  for (std::size_t k = 0; k < p.size(); ++k) w.add_particle(l.x[k], l.y[k], kR, 2650.0);
+  Wall wall;
+  wall.model = m;
+  auto add = [&](double ax, double ay, double bx, double by) {
+    wall.ax = ax; wall.ay = ay; wall.bx = bx; wall.by = by;
+    return w.add_wall(wall);
+  };
+  const std::size_t bottom = add(-kR, 0.0, width + kR, 0.0);
+  add(0.0, 0.0, 0.0, 0.03);
+  add(width, 0.0, width, 0.03);
+  double bottom_force = 0;
+  for (int s = 0; s < 6000; ++s) {
+    if (s % 50 == 0) {
+      const PressureForces g = compute_pressure_forces(w.particles(), box, p0, kR, PressureSettings{}, nullptr);
+      w.particles().fext_x = g.fx;
+      w.particles().fext_y = g.fy;
+    }
+    w.step();
+    if (s >= 5000) bottom_force += w.walls()[bottom].force_y / 1000.0;
+  }
+  EXPECT_NEAR(-bottom_force / width, p0, 0.02 * p0) << "vertical stress at the bottom " << -bottom_force / width;
+}
+
+TEST(FluidPressure, DetachedFragmentFeelsNoNetPush) {
+  for (bool pore : {false, true}) {
+    const Lattice l = hex(7, 6, 0.01, 0.01, pore);
+    const Particles p = particles_of(l);
+    const FluidBox box{0.0, 0.05, 0.0, 0.05};
+    const double p0 = 20e6;
+    const PressureForces f = compute_pressure_forces(p, box, p0, kR, PressureSettings{}, nullptr);
+    double fx = 0, fy = 0, gross = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      fx += f.fx[k];
+      fy += f.fy[k];
+      gross += std::hypot(f.fx[k], f.fy[k]);
+    }
+    EXPECT_GT(gross, 10 * p0 * kR);  // the fragment is pushed on all sides...
+    EXPECT_NEAR(fx, 0.0, 1e-9 * p0 * kR) << (pore ? "with a pore" : "solid");  // ...with no net push
+    EXPECT_NEAR(fy, 0.0, 1e-9 * p0 * kR) << (pore ? "with a pore" : "solid");
+    EXPECT_LT(f.wetted_particles, p.size() - 5) << "inner grains must stay dry";
+  }
+}
+
+TEST(FluidPressure, SingleGrainAndImmersedCutterFeelNoNetPush) {
+  Particles p;
+  p.add(0, 0.008, 0.04, kR, 2650.0);
+  CutterSurface cutter;
+  cutter.outline = {{0.030, 0.010}, {0.034, 0.022}, {0.022, 0.026}, {0.018, 0.014}};
+  const double p0 = 20e6;
+  const PressureForces f = compute_pressure_forces(p, {0.0, 0.05, 0.0, 0.05}, p0, kR, PressureSettings{}, &cutter);
+  EXPECT_NEAR(f.fx[0], 0.0, 1e-9 * p0 * kR);
+  EXPECT_NEAR(f.fy[0], 0.0, 1e-9 * p0 * kR);
+  double perimeter = 0;
+  for (int e = 0; e < 4; ++e)
+    perimeter += std::hypot(cutter.outline[(e + 1) % 4].x - cutter.outline[e].x, cutter.outline[(e + 1) % 4].y - cutter.outline[e].y);
+  EXPECT_NEAR(f.wetted_cutter_length, perimeter, 1e-9);
+  EXPECT_NEAR(f.cutter_fx, 0.0, 1e-9 * p0 * perimeter);
+  EXPECT_NEAR(f.cutter_fy, 0.0, 1e-9 * p0 * perimeter);
+  // Only the face and flank wetted (top and back held in the bit body): −P Σ L n over those two.
+  cutter.wettable = {true, false, false, true};
+  const PressureForces g = compute_pressure_forces(p, {0.0, 0.05, 0.0, 0.05}, p0, kR, PressureSettings{}, &cutter);
+  double ex = 0, ey = 0;
+  for (int e : {0, 3}) {
+    const Point a = cutter.outline[e], b = cutter.outline[(e + 1) % 4];
+    ex -= p0 * (b.y - a.y);  // −P L n with n = (dy, −dx)/L
+    ey -= p0 * (a.x - b.x);
+  }
+  EXPECT_NEAR(g.cutter_fx, ex, 1e-9 * p0 * perimeter);
+  EXPECT_NEAR(g.cutter_fy, ey, 1e-9 * p0 * perimeter);
+}
+
+}  // namespace drillsim::dem::cutting
