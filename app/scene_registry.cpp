@@ -16,6 +16,7 @@ const std::map<std::string, SceneFactory>& registry() {
       {"bit", make_bit_scene},
       {"synthetic_table", make_synthetic_table_scene},
       {"cut", make_cut_scene},
+      {"table", make_table_scene},
   };
   return r;
 }

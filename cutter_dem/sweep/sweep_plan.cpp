@@ -11,6 +11,10 @@ std::size_t SweepPlan::point_count() const {
   return n;
 }
 
+std::uint64_t realisation_seed(const SweepPlan& plan, int s) {
+  return Random::derive(plan.base_seed, static_cast<std::uint64_t>(s));
+}
+
 std::vector<SweepRun> enumerate_runs(const SweepPlan& plan) {
   std::vector<SweepRun> runs;
   const std::size_t points = plan.point_count();
@@ -29,7 +33,7 @@ std::vector<SweepRun> enumerate_runs(const SweepPlan& plan) {
       r.point = p;
       r.realisation = s;
       r.index = p * static_cast<std::size_t>(plan.realisations) + static_cast<std::size_t>(s);
-      r.seed = Random::derive(plan.base_seed, static_cast<std::uint64_t>(s));
+      r.seed = realisation_seed(plan, s);
       r.coords = coords;
       runs.push_back(std::move(r));
     }

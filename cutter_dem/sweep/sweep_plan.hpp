@@ -34,6 +34,9 @@ struct SweepRun {
   std::vector<double> coords;    // the point's value on each axis (SI), in axis order
 };
 
+/// The specimen seed of realisation `s` (the same at every grid point).
+std::uint64_t realisation_seed(const SweepPlan& plan, int s);
+
 /// All runs of a plan in index order.
 std::vector<SweepRun> enumerate_runs(const SweepPlan& plan);
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cutter_dem/cutting/cut_run.hpp"
+#include "cutter_dem/genesis/genesis.hpp"
 
 namespace drillsim::dem {
 
@@ -21,6 +22,15 @@ std::string table_recipe(const TableSweepSetup& s) {
 std::filesystem::path table_work_dir(const TableSweepSetup& s, const std::string& hash) {
   if (!s.work_dir.empty()) return s.work_dir;
   return s.output.parent_path() / fmt::format("{}.runs-{}", s.output.filename().string(), hash);
+}
+
+void prepare_table_specimens(const TableSweepSetup& s, int threads) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, threads))
+  for (int r = 0; r < s.plan.realisations; ++r) {
+    cutting::CutSetup probe = s.base;
+    probe.material.seed = realisation_seed(s.plan, r);
+    cached_specimen(cutting::specimen_recipe(probe));
+  }
 }
 
 RunRecord run_table_case(const cutting::CutSetup& base, const SweepRun& run) {

@@ -24,6 +24,10 @@ std::string table_recipe(const TableSweepSetup& s);
 /// The folder holding the finished runs of this recipe (work_dir, or "<output>.runs-<hash>").
 std::filesystem::path table_work_dir(const TableSweepSetup& s, const std::string& hash);
 
+/// Makes (or finds in the cache) the specimen of every realisation, so that the runs sharing a
+/// specimen do not all make it at once. Realisations are made in parallel on `threads` cores.
+void prepare_table_specimens(const TableSweepSetup& s, int threads);
+
 /// One run: the base cut at the run's (F, V, P) with constant profiles and the run's specimen seed,
 /// single-threaded, no snapshots. Throws SimulationError when the cut fails.
 RunRecord run_table_case(const cutting::CutSetup& base, const SweepRun& run);

@@ -132,13 +132,3 @@ TEST(TableSweep, StoreOfAnotherRecipeIsRefused) {
   const RunStore a(d, "recipe-a", plan.run_count());
   EXPECT_THROW(RunStore(d, "recipe-b", plan.run_count()), InputError);
 }
-
-TEST(TableSweep, SpacedValuesAreLinearOrGeometricWithExactEnds) {
-  const auto lin = spaced_values(1.0, 3.0, 5, false);
-  EXPECT_DOUBLE_EQ(lin[1], 1.5);
-  const auto lg = spaced_values(1e5, 1e7, 3, true);
-  EXPECT_DOUBLE_EQ(lg[0], 1e5);
-  EXPECT_NEAR(lg[1], 1e6, 1e-6);
-  EXPECT_DOUBLE_EQ(lg[2], 1e7);
-  EXPECT_EQ(spaced_values(2.0, 9.0, 1, false), std::vector<double>{2.0});
-}

@@ -1,0 +1,150 @@
+// scene: table — a table with the same recipe is reused, not recomputed; a sweep killed with
+// SIGKILL and started again redoes only the unfinished runs and ends with the same table; a
+// 2-process MPI sweep gives the same table as a 1-process one; a failed case is recorded and the
+// sweep goes on.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "core/surrogate_table.hpp"
+
+using drillsim::SurrogateTable;
+using drillsim::testing::run_drillsim;
+namespace fs = std::filesystem;
+
+extern char** environ;
+
+namespace {
+
+const std::string kScene = std::string(DRILLSIM_SOURCE_DIR) + "/tests/app/data/table_tiny.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "drillsim_table_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string sets(const fs::path& dir, const std::string& extra = "") {
+  return " --quiet --no-plots --out " + (dir / "out").string() + " --set output=" + (dir / "t.h5").string() +
+         " --set work_dir=" + (dir / "runs").string() + extra;
+}
+
+nlohmann::json summary_of(const fs::path& dir) {
+  std::ifstream in(dir / "out" / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+void expect_same_table(const fs::path& a, const fs::path& b) {
+  const SurrogateTable ta = SurrogateTable::read(a), tb = SurrogateTable::read(b);
+  ASSERT_EQ(ta.case_count(), tb.case_count());
+  EXPECT_EQ(ta.recipe_hash, tb.recipe_hash);
+  for (std::size_t i = 0; i < ta.case_count(); ++i) {
+    EXPECT_EQ(ta.case_info(i).status, tb.case_info(i).status) << i;
+    if (ta.is_missing(i)) continue;
+    EXPECT_EQ(ta.values(i).cut_depth_m, tb.values(i).cut_depth_m) << i;  // bit for bit
+    EXPECT_EQ(ta.values(i).horizontal_force_N_per_m, tb.values(i).horizontal_force_N_per_m) << i;
+  }
+}
+
+// The uninterrupted one-process table, made once for the tests that compare against it.
+const fs::path& reference_table() {
+  static const fs::path ref = [] {
+    const fs::path d = scratch("reference");
+    const auto r = run_drillsim("run " + kScene + sets(d, " --threads 2"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return d / "t.h5";
+  }();
+  return ref;
+}
+
+std::size_t run_files(const fs::path& dir) {
+  std::size_t n = 0;
+  if (!fs::exists(dir)) return 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().rfind("run_", 0) == 0 ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST(TableScene, SameRecipeIsReusedNotRecomputed) {
+  const fs::path ref = reference_table();
+  const fs::path d = scratch("reuse");
+  fs::copy_file(ref, d / "t.h5");
+  const auto r = run_drillsim("run " + kScene + sets(d));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary_of(d);
+  EXPECT_TRUE(s.at("reused").get<bool>());
+  EXPECT_EQ(s.at("runs_ran").get<int>(), 0);
+  EXPECT_FALSE(s.contains("runs_resumed"));
+  // A different recipe (another seed) is a new table.
+  const auto r2 = run_drillsim("run " + kScene + sets(d, " --set seed=4 --set grid.bhp=[0]"));
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  EXPECT_FALSE(summary_of(d).at("reused").get<bool>());
+  EXPECT_NE(SurrogateTable::read(d / "t.h5").recipe_hash, SurrogateTable::read(ref).recipe_hash);
+}
+
+TEST(TableScene, KilledSweepResumesToTheSameTable) {
+  const fs::path ref = reference_table();
+  const fs::path d = scratch("killed");
+  const std::string bin = std::string(DRILLSIM_BINARY_DIR) + "/drillsim";
+  const std::vector<std::string> args = {bin, "run", kScene, "--quiet", "--no-plots", "--threads", "1",
+                                         "--out", (d / "out").string(), "--set", "output=" + (d / "t.h5").string(),
+                                         "--set", "work_dir=" + (d / "runs").string()};
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (run_files(d / "runs") < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::size_t done_before = run_files(d / "runs");
+  ASSERT_GE(done_before, 1u);
+  ASSERT_LT(done_before, 4u) << "the sweep finished before it could be killed";
+  EXPECT_FALSE(fs::exists(d / "t.h5"));  // no half-written table
+  const auto r = run_drillsim("run " + kScene + sets(d));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary_of(d);
+  EXPECT_EQ(s.at("runs_resumed").get<std::size_t>(), done_before);
+  EXPECT_EQ(s.at("runs_ran").get<std::size_t>(), 4 - done_before);
+  expect_same_table(ref, d / "t.h5");
+}
+
+TEST(TableScene, TwoMpiProcessesGiveTheSameTableAsOne) {
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
+  const fs::path ref = reference_table();
+  const fs::path d = scratch("mpi");
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                          "mpirun -n 2 " + std::string(DRILLSIM_BINARY_DIR) + "/drillsim run " + kScene +
+                          sets(d, " --threads 1") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(summary_of(d).at("processes").get<int>(), 2);
+  expect_same_table(ref, d / "t.h5");
+}
+
+TEST(TableScene, FailedCaseIsRecordedAndTheSweepGoesOn) {
+  // At 1.5 MN/m the cutter goes through the 20 mm specimen: that case fails, the other is made.
+  const fs::path d = scratch("failed");
+  const auto r = run_drillsim("run " + kScene + sets(d, " --set grid.force=[0.2MN/m,1.5MN/m] --set grid.bhp=[0]"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const SurrogateTable t = SurrogateTable::read(d / "t.h5");
+  EXPECT_EQ(t.cases_failed(), 1u);
+  EXPECT_TRUE(t.is_missing(1));
+  EXPECT_FALSE(t.is_missing(0));
+  EXPECT_NE(t.case_info(1).failure_reason.find("bottom"), std::string::npos) << t.case_info(1).failure_reason;
+  EXPECT_EQ(summary_of(d).at("cases_failed").get<int>(), 1);
+}
