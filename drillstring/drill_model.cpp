@@ -52,8 +52,7 @@ DrillModel::DrillModel(const DrillSetup& setup, const BitResponse& bit)
     below = N[j - 1];
   }
   // node 0: W_0 − c_0 ROP + N_0 − H = 0
-  hook0_ = chain_.buoyed_weight[0] - chain_.mud_axial[0] * rop0_ + (n > 1 ? N[0] : -wob);
-  if (n == 1) hook0_ = chain_.buoyed_weight[0] - chain_.mud_axial[0] * rop0_ - wob;
+  hook0_ = chain_.buoyed_weight[0] - chain_.mud_axial[0] * rop0_ + N[0];  // n >= 2: a string has an element
   hook_constant_ = hook0_;
   wob_surface_target_ = chain_.total_buoyed_weight() - hook0_;
   // torsional: element torque from the bit up
@@ -64,7 +63,6 @@ DrillModel::DrillModel(const DrillSetup& setup, const BitResponse& bit)
     torque_below = M[j - 1];
   }
   top_torque0_ = torque_below + chain_.mud_torsional[0] * omega;
-  if (n == 1) top_torque0_ = tob0_ + chain_.mud_torsional[0] * omega;
 
   const bool rest = setup_.start == DrillSetup::Start::Rest;
   u0_.assign(n, 0.0);

@@ -95,8 +95,8 @@ DrillSetup read_drill_setup(const Config& scene) {
   s.contact.stiffness = ct.quantity("stiffness", Quantity::Stiffness, s.contact.stiffness, Bounds::positive());
   s.contact.damping = ct.quantity("damping", Quantity::DampingAxial, s.contact.damping, Bounds::non_negative());
   s.contact.damping_depth = ct.quantity("damping_depth", Quantity::Length, s.contact.damping_depth, Bounds::positive());
-  s.contact.stick_speed = ct.quantity("stick_speed", Quantity::AngularSpeed, s.contact.stick_speed, Bounds::positive(), kRpm);
-  s.stick_event_speed = ct.quantity("stick_event_speed", Quantity::AngularSpeed, s.stick_event_speed, Bounds::positive(), kRpm);
+  s.contact.stick_speed = ct.quantity("stick_speed", Quantity::AngularSpeed, s.contact.stick_speed, Bounds::positive());
+  s.stick_event_speed = ct.quantity("stick_event_speed", Quantity::AngularSpeed, s.stick_event_speed, Bounds::positive());
 
   if (scene.has("vard")) {
     const Config v = scene.child("vard");
@@ -167,7 +167,7 @@ BitSpec read_bit_spec(const Config& b, const StringDefinition& string) {
   p.threshold_smoothing = b.quantity("threshold_smoothing", Quantity::Force, p.threshold_smoothing, Bounds::positive());
   if (spec.kind == "velocity_weakening") {
     p.weakening_excess = b.number("static_torque_excess", 0.5, Bounds::non_negative());
-    p.weakening_speed = b.quantity("weakening_speed", Quantity::AngularSpeed, 1.0, Bounds::positive(), kRpm);
+    p.weakening_speed = b.quantity("weakening_speed", Quantity::AngularSpeed, 1.0, Bounds::positive());
   }
   p.validate(b.where("kind"));
   return spec;

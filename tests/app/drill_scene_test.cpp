@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "app/scenes/scene_factories.hpp"
 #include "core/config.hpp"
@@ -39,4 +40,41 @@ TEST(DrillScene, LabSceneWritesSeriesEventsCutterForcesAndSummary) {
   EXPECT_TRUE(r.exists("/events/time_s"));
   EXPECT_TRUE(r.exists("/series/vard_force_N"));
   fs::remove_all(ctx.out_dir);
+}
+
+#include "cli_runner.hpp"
+
+TEST(DrillScene, ShippedDrillScenesValidate) {
+  for (const char* s : {"drill_lab_vard.yaml", "drill_field_2500m.yaml", "drill_field_stick_slip.yaml"}) {
+    const auto r = drillsim::testing::run_drillsim(std::string("validate ") + DRILLSIM_SOURCE_DIR + "/configs/scenes/" + s);
+    EXPECT_EQ(r.exit_code, 0) << s << ": " << r.output;
+  }
+}
+
+TEST(DrillScene, CvodeFailureExitsOneWithTheReasonInTheSummary) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / "drillsim_drill_fail_test";
+  fs::remove_all(out);
+  const auto r = drillsim::testing::run_drillsim(std::string("run ") + DRILLSIM_SOURCE_DIR +
+                                                 "/configs/scenes/drill_lab_vard.yaml --quiet --no-plots --out " + out.string() +
+                                                 " --set solver.max_steps_per_output=3");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("CV_TOO_MUCH_WORK"), std::string::npos) << r.output;
+  std::ifstream in(out / "summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(summary.find("\"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("CV_TOO_MUCH_WORK"), std::string::npos) << summary;
+  fs::remove_all(out);
+}
+
+TEST(DrillScene, UnknownSectionKindIsBadInputNamingTheKey) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "drillsim_drill_bad";
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "scene: drill\ndrillstring:\n  sections:\n    - {kind: casing, length: 10 m, od: 5 in}\n";
+  const auto r = drillsim::testing::run_drillsim("validate " + (dir / "s.yaml").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("kind"), std::string::npos) << r.output;
+  fs::remove_all(dir);
 }
