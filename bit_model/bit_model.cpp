@@ -80,14 +80,14 @@ std::vector<double> BitModel::as_loaded_forces(double wob) const {
   return F;
 }
 
-void BitModel::prepare_tables(const OperatingPoint& op, TableQueryCounts& counts) {
+void BitModel::prepare_tables(const OperatingPoint& op) {
   if (!(std::isfinite(op.wob) && std::isfinite(op.rpm) && std::isfinite(op.bhp))) {
     throw SimulationError(fmt::format("bit model: operating point not finite (WOB {:g} N, {:g} rpm, BHP {:g} Pa)", op.wob,
                                       op.rpm, op.bhp));
   }
   for (auto& t : tables_) {
-    t.set_bhp(op.bhp, counts);
-    t.set_speed(op.omega(), geometry_.mid_radius, geometry_.passes, counts);
+    t.set_bhp(op.bhp);
+    t.set_speed(op.omega(), geometry_.mid_radius);
   }
 }
 
@@ -108,7 +108,7 @@ void BitModel::evaluate(const OperatingPoint& op, std::span<const double> forces
   const std::size_t M = layout_.cutters.size(), K = geometry_.ring_count;
   if (forces.size() != M) throw std::logic_error("bit model: one force per cutter expected");
   s.counts = {};
-  prepare_tables(op, s.counts);
+  prepare_tables(op);
   s.cutter_force.assign(forces.begin(), forces.end());
   s.cutter_tangential.assign(M, 0.0);
   s.cutter_max_depth.assign(M, 0.0);
@@ -193,8 +193,8 @@ BitState BitModel::evaluate(const OperatingPoint& op, std::span<const double> fo
 
 void BitModel::depth_per_rev(const OperatingPoint& op, std::span<const double> forces, std::vector<double>& q,
                              std::vector<std::vector<double>>* jac) {
-  TableQueryCounts counts;
-  prepare_tables(op, counts);
+  TableQueryCounts counts;  // trial points of the solver are not counted
+  prepare_tables(op);
   const std::size_t K = geometry_.ring_count;
   q.assign(K, 0.0);
   if (jac) jac->resize(geometry_.sweeps.size());

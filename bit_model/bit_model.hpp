@@ -102,7 +102,7 @@ class BitModel {
   const std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>>& ring_members() const { return ring_members_; }
 
  private:
-  void prepare_tables(const OperatingPoint& op, TableQueryCounts& counts);
+  void prepare_tables(const OperatingPoint& op);
   [[noreturn]] void explain_missing(const OperatingPoint& op, std::size_t sweep, std::span<const double> forces) const;
 
   BitLayout layout_;

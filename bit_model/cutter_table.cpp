@@ -40,7 +40,7 @@ CutterTable::CutterTable(SurrogateTable table, std::optional<double> back_rake, 
   SH_ = SMD_ = SMH_ = SD_;
 }
 
-void CutterTable::set_bhp(double P, TableQueryCounts&) {
+void CutterTable::set_bhp(double P) {
   if (have_bhp_ && P == bhp_) return;
   bhp_clamped_ = false;
   GridPosition pp;
@@ -79,7 +79,7 @@ void CutterTable::set_bhp(double P, TableQueryCounts&) {
   omega_ = -1.0;  // ring slices are stale
 }
 
-void CutterTable::set_speed(double omega, const std::vector<double>& rho, const std::vector<int>&, TableQueryCounts&) {
+void CutterTable::set_speed(double omega, const std::vector<double>& rho) {
   if (omega == omega_ && Vk_.size() == rho.size()) return;
   const std::size_t K = rho.size();
   D_.assign(K * nF_, 0.0);

@@ -71,12 +71,11 @@ class CutterTable {
   bool has_bhp_axis() const { return pa_.has_value(); }
 
   /// Prepares the (F, V) slice at BHP P (no work when P is unchanged). Throws SimulationError when
-  /// P is outside the table and clamping is not allowed.
-  void set_bhp(double P, TableQueryCounts& counts);
-  /// Prepares every ring's values along F at V_k = ω ρ̄_k. `passes[k]` (look-ups per ring) is used
-  /// for counting only.
-  void set_speed(double omega, const std::vector<double>& mid_radius, const std::vector<int>& passes,
-                 TableQueryCounts& counts);
+  /// P is outside the table and clamping is not allowed (see bhp_clamped() otherwise).
+  void set_bhp(double P);
+  /// Prepares every ring's values along F at V_k = ω ρ̄_k (no work when ω and P are unchanged).
+  /// Which rings were below or above the table's speeds is kept for counting per cutter.
+  void set_speed(double omega, const std::vector<double>& mid_radius);
   /// The force basis for f (N/m); `lookups` is the number of rings it will be used for (counting).
   /// With `silent_clamp`, a force above the table is clamped without error or count (for trial
   /// points of the settled-share solver).
