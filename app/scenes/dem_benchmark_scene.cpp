@@ -1,5 +1,6 @@
 // scene: dem_benchmark — the standard unbonded 2D problem, timed (cutter_dem/benchmark/).
 #include <chrono>
+#include <ctime>
 
 #include <fmt/format.h>
 
@@ -25,6 +26,7 @@ class DemBenchmarkScene : public Scene {
     world.prepare();
     Progress progress("standard 2D benchmark", static_cast<double>(r_.steps), "steps");
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const long block = 500;
     for (long done = 0; done < r_.steps;) {
       const long n = std::min(block, r_.steps - done);
@@ -33,6 +35,9 @@ class DemBenchmarkScene : public Scene {
       progress.update(static_cast<double>(done));
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // CPU time of the process (all threads): on a shared, loaded machine the wall-clock rate
+    // understates what one core does; with 1 thread this is the per-core figure.
+    const double cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     progress.finish();
     const double np = static_cast<double>(world.particles().size());
     const std::size_t peak = dem::peak_rss_bytes();
@@ -43,6 +48,8 @@ class DemBenchmarkScene : public Scene {
     summary.set("loop_seconds", seconds);
     summary.set("particle_steps_per_second", np * static_cast<double>(r_.steps) / seconds);
     summary.set("particle_steps_per_second_per_thread", np * static_cast<double>(r_.steps) / seconds / ctx.threads);
+    summary.set("loop_cpu_seconds", cpu_seconds);
+    summary.set("particle_steps_per_cpu_second", np * static_cast<double>(r_.steps) / cpu_seconds);
     summary.set("peak_rss_bytes", peak);
     summary.set("peak_rss_bytes_per_particle", static_cast<double>(peak - std::min(peak, rss0)) / np);
     summary.set("engine_bytes_per_particle", static_cast<double>(world.memory_bytes()) / np);
