@@ -418,9 +418,6 @@ void DrillModel::absolute_tolerances(double* atol) const {
   }
 }
 
-}  // namespace drillsim::drillstring
-
-namespace drillsim::drillstring {
 void DrillModel::error_weights(const double* y, double* w) const {
   const double rtol = setup_.solver.rtol;
   std::vector<double>& atol = atol_cache_;
@@ -440,4 +437,5 @@ void DrillModel::error_weights(const double* y, double* w) const {
   if (lay_.motor_angle >= 0) w[lay_.motor_angle] = std::abs(y[lay_.motor_angle] - thb);
   for (int i = 0; i < lay_.size; ++i) w[i] = 1.0 / (rtol * w[i] + atol[i]);
 }
+
 }  // namespace drillsim::drillstring
