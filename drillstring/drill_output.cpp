@@ -49,6 +49,7 @@ void write_drill_results(const std::filesystem::path& file, const DrillModel& mo
       for (std::size_t k = 0; k < nt; ++k) F[i * nt + k] = setup.cutter_shares[i] * s.wob[k];
     w.write("/cutters/time_s", s.time);
     w.write("/cutters/share", setup.cutter_shares);
+    if (setup.cutter_widths.size() == M) w.write("/cutters/width_m", setup.cutter_widths);
     w.write("/cutters/force_N", F, {M, nt});
   }
 

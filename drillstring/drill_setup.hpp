@@ -77,6 +77,7 @@ struct DrillSetup {
   double steady_after = 0.0;       // s: figures use t >= this (transient skipped)
   double stick_event_speed = 0.2;  // rad/s: bit "stops" / "starts" when its speed crosses this
   std::vector<double> cutter_shares;  // s_i: F_i(t) = s_i WOB(t); empty: no per-cutter output
+  std::vector<double> cutter_widths;  // w_i, m (optional): lets a cut scene read F_i/w_i in N/m
   void validate(const std::string& where) const;
 };
 

@@ -1,8 +1,17 @@
 // scene: drill — the drillstring ODE with a bit response, a VARD tool optional.
-// Thin: the drillstring module reads its structs (drillstring_config.cpp) and does the work.
+// The bit is an analytic law or a response-surface file (drillstring module), or the bit model over
+// a surrogate table (app/coupling/bit_model_bit.hpp): the full chain of the design. Optionally the
+// same string is run again without the VARD tool (the VARD gain), and the per-cutter force profiles
+// of named cutters are sent to the DEM (app/coupling/dem_check.hpp).
+#include <cmath>
+
 #include <fmt/format.h>
 
+#include "app/coupling/bit_model_bit.hpp"
+#include "app/coupling/dem_check.hpp"
+#include "app/coupling/drill_report.hpp"
 #include "app/scenes/scene_factories.hpp"
+#include "bit_model/stability.hpp"
 #include "core/progress.hpp"
 #include "drillstring/drill_figures.hpp"
 #include "drillstring/drill_output.hpp"
@@ -14,41 +23,119 @@ namespace ds = drillstring;
 
 class DrillScene : public Scene {
  public:
-  DrillScene(ds::DrillSetup setup, std::unique_ptr<ds::BitResponse> bit)
-      : setup_(std::move(setup)), bit_(std::move(bit)), model_(setup_, *bit_) {}
+  DrillScene(ds::DrillSetup setup, std::unique_ptr<ds::BitResponse> bit, std::optional<BitModelBit> bm,
+             bool compare_without_vard, std::optional<DemCheckSpec> dem_check)
+      : setup_(std::move(setup)),
+        bit_(std::move(bit)),
+        bm_(std::move(bm)),
+        compare_(compare_without_vard),
+        dem_check_(std::move(dem_check)),
+        model_(setup_, bm_ ? static_cast<const ds::BitResponse&>(*bm_->response) : *bit_) {}
 
   std::string describe() const override {
-    return fmt::format("drill: {} ({} nodes), {}, {:.3g} s{}", setup_.string.name, model_.chain().nodes(),
-                       bit_->describe(), setup_.duration,
-                       setup_.vard.active ? fmt::format(", VARD {:.4g} Hz {:.4g} kN", setup_.vard.frequency,
-                                                        setup_.vard.amplitude / 1e3)
-                                          : std::string());
+    std::string s = fmt::format("drill: {} ({} nodes), {}, {:.3g} s{}", setup_.string.name, model_.chain().nodes(),
+                                model_.bit().describe(), setup_.duration,
+                                setup_.vard.active ? fmt::format(", VARD {:.4g} Hz {:.4g} kN", setup_.vard.frequency,
+                                                                 setup_.vard.amplitude / 1e3)
+                                                   : std::string());
+    if (compare_) s += ", and again without the VARD tool";
+    if (dem_check_) s += fmt::format(", DEM check of {} cutter(s)", dem_check_->cutters.size());
+    return s;
   }
 
   void run(const RunContext& ctx, Summary& summary) override {
+    DrillReport report;
+    report.string_name = setup_.string.name;
     const ds::DrillResult r = ds::simulate(model_, !ctx.quiet);
     const ds::DrillFigures fig = ds::drill_figures(model_, r);
     ds::write_drill_results(ctx.out_dir / "results.h5", model_, r);
     ds::fill_drill_summary(summary, model_, r, fig);
-    inform(fmt::format("drill: ROP {:.2f} m/h, WOB {:.1f} ± {:.1f} kN, {} bounces, stick-slip {:.2f}, {:.0f}x real time",
-                       fig.mean_rop * 3600, fig.wob_mean / 1e3, fig.wob_amplitude / 1e3, fig.bounce_count,
-                       fig.stick_slip_severity, fig.realtime_factor));
+    report.with_tool = fig;
+    report.vard = setup_.vard;
+    summary.set("ran_ode", true);
+    if (bm_) {
+      summary.set("bit_layout", bm_->model->layout().name);
+      summary.set("bit_cutters", bm_->model->cutter_count());
+      summary.set("bit_share", bm_->settled_share ? "settled" : "as_loaded");
+      summary.set("table_file", bm_->table_file);
+      summary.set("table_recipe_hash", bm_->table_recipe_hash);
+      summary.set("ran_dem_table_sweep", false);  // the table was read, not made
+      summary.set("bit_surface_points", bm_->surface_points);
+      summary.set("bit_surface_build_seconds", bm_->surface_build_seconds);
+      report.layout = bm_->model->layout().name;
+      report.bit_radius = bm_->model->layout().bit_radius;
+      // The bit's own stability at the nominal point, under the as-loaded share.
+      const bit::OperatingPoint op{setup_.top_axial.wob, setup_.top_drive.speed * 30.0 / M_PI, setup_.contact.bhp};
+      const std::vector<double> forces = bm_->model->as_loaded_forces(op.wob);
+      const bit::BitState st = bm_->model->evaluate(op, forces);
+      const bit::StabilityReport sr = bit::assess_stability(*bm_->model, st, op.wob);
+      report.ring_rop_cv = sr.ring_rop_cv;
+      report.imbalance_fraction = sr.imbalance_fraction;
+      report.uncovered_rings = sr.uncovered_rings;
+      summary.set("steady_bit_rop_m_per_h", st.rop * 3600.0);
+      summary.set("steady_bit_tob_N_m", st.tob);
+      summary.set("ring_rop_cv", sr.ring_rop_cv);
+      summary.set("imbalance_fraction", sr.imbalance_fraction);
+      summary.set("uncovered_rings", sr.uncovered_rings);
+    }
+    if (compare_) {
+      ds::DrillSetup plain = setup_;
+      plain.vard.active = false;
+      plain.vard.amplitude = 0.0;
+      const ds::DrillModel m2(plain, model_.bit());
+      const ds::DrillResult r2 = ds::simulate(m2, !ctx.quiet);
+      const ds::DrillFigures f2 = ds::drill_figures(m2, r2);
+      report.without_tool = f2;
+      summary.set("without_vard_mean_rop_m_per_h", f2.mean_rop * 3600.0);
+      summary.set("without_vard_wob_mean_N", f2.wob_mean);
+      summary.set("without_vard_tob_mean_N_m", f2.tob_mean);
+      summary.set("without_vard_mse_Pa", f2.mse);
+      summary.set("without_vard_stick_slip_severity", f2.stick_slip_severity);
+      summary.set("without_vard_bounce_count", f2.bounce_count);
+      summary.set("vard_rop_gain", f2.mean_rop > 0 ? fig.mean_rop / f2.mean_rop : std::nan(""));
+      summary.set("vard_mse_change_fraction", f2.mse > 0 ? (fig.mse - f2.mse) / f2.mse : std::nan(""));
+    }
+    summary.set("ran_dem", dem_check_.has_value());
+    if (dem_check_) {
+      report.dem = run_dem_check(*dem_check_, r, bm_->shares, bm_->widths, bm_->radii,
+                                 model_.setup().contact.bhp, bm_->model->table(0).table(), ctx.threads);
+      write_dem_check(ctx.out_dir / "dem_check.h5", report.dem);
+      summarise_dem_check(summary, report.dem);
+    }
+    print_drill_report(report);
   }
 
  private:
   ds::DrillSetup setup_;
   std::unique_ptr<ds::BitResponse> bit_;
+  std::optional<BitModelBit> bm_;
+  bool compare_;
+  std::optional<DemCheckSpec> dem_check_;
   ds::DrillModel model_;
 };
 }  // namespace
 
 std::unique_ptr<Scene> make_drill_scene(const Config& root) {
   ds::DrillSetup setup = ds::read_drill_setup(root);
-  // The bit: an analytic law or a response-surface file, both made by the drillstring module.
-  // A bit-model bit (`kind: bit_model` with a layout and its table) is to be wired here: evaluate
-  // the bit model on a WOB × speed grid into a ds::ResponseSurface and hand it to ResponseSurfaceBit.
-  auto bit = ds::make_bit(ds::read_bit_spec(root.child_or_empty("bit"), setup.string));
-  return std::make_unique<DrillScene>(std::move(setup), std::move(bit));
+  const Config bit = root.child_or_empty("bit");
+  std::unique_ptr<ds::BitResponse> analytic;
+  std::optional<BitModelBit> bm;
+  if (wants_bit_model(bit)) {
+    constexpr double rad_s_to_rpm = 60.0 / (2.0 * M_PI);
+    bm = make_bit_model_bit(bit, setup, setup.top_axial.wob, setup.top_drive.speed * rad_s_to_rpm, setup.contact.bhp);
+    setup.cutter_shares = bm->shares;  // per-cutter profiles from the bit model's share
+    setup.cutter_widths = bm->widths;
+  } else {
+    analytic = ds::make_bit(ds::read_bit_spec(bit, setup.string));
+  }
+  const bool compare = root.boolean("compare_without_vard", false);
+  if (compare && !setup.vard.active) root.fail("compare_without_vard", "the scene has no VARD tool to compare against");
+  std::optional<DemCheckSpec> dem;
+  if (root.has("dem_check")) {
+    if (!bm) root.fail("dem_check", "needs the bit model as the bit (bit: {kind: bit_model, ...}) for per-cutter forces");
+    dem = read_dem_check(root.child("dem_check"), bm->model->cutter_count());
+  }
+  return std::make_unique<DrillScene>(std::move(setup), std::move(analytic), std::move(bm), compare, std::move(dem));
 }
 
 }  // namespace drillsim::app

@@ -1,0 +1,71 @@
+#include "app/coupling/drill_report.hpp"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+namespace drillsim::app {
+
+// Thresholds: stick-slip severity (max − min)/mean of bit speed — below 0.5 the bit turns smoothly,
+// 0.5–1 is torsional oscillation, above 1 the bit stops (full stick-slip); these are the usual field
+// bands. Bounce: any lift-off is reported; more than 1% of the time off bottom is called severe.
+std::string stick_slip_verdict(double s) {
+  if (!(s == s)) return "unknown";
+  if (s < 0.5) return "none (smooth rotation)";
+  if (s < 1.0) return "torsional oscillation";
+  return "stick-slip (the bit stops)";
+}
+
+std::string bounce_verdict(long bounces, double off, double duration) {
+  if (bounces == 0) return "none (always on bottom)";
+  const double frac = duration > 0 ? off / duration : 0;
+  return fmt::format("{} lift-off(s), {:.1f}% of the time off bottom{}", bounces, 100 * frac,
+                     frac > 0.01 ? " — severe" : "");
+}
+
+void print_drill_report(const DrillReport& r) {
+  const auto& a = r.with_tool;
+  const bool vard = r.vard.active;
+  std::string out;
+  out += fmt::format("\n=== drillsim report: {}{} ===\n", r.string_name, r.layout.empty() ? "" : ", bit " + r.layout);
+  const std::string head_a = vard ? fmt::format("with VARD ({:.3g} Hz, {:.3g} kN)", r.vard.frequency, r.vard.amplitude / 1e3)
+                                  : std::string("this run");
+  out += fmt::format("{:<24}{:>28}{}\n", "", head_a, r.without_tool ? fmt::format("{:>20}", "without VARD") : "");
+  auto row = [&](const std::string& name, const std::string& va, const std::string& vb) {
+    out += fmt::format("{:<24}{:>28}{}\n", name, va, r.without_tool ? fmt::format("{:>20}", vb) : "");
+  };
+  const auto& b = r.without_tool ? *r.without_tool : a;
+  row("ROP (m/h)", fmt::format("{:.2f}", a.mean_rop * 3600), fmt::format("{:.2f}", b.mean_rop * 3600));
+  row("WOB at bit (kN)", fmt::format("{:.1f} ± {:.1f}", a.wob_mean / 1e3, a.wob_amplitude / 1e3),
+      fmt::format("{:.1f} ± {:.1f}", b.wob_mean / 1e3, b.wob_amplitude / 1e3));
+  row("torque on bit (kN m)", fmt::format("{:.2f}", a.tob_mean / 1e3), fmt::format("{:.2f}", b.tob_mean / 1e3));
+  row("bit speed (rpm)", fmt::format("{:.1f}", a.bit_rpm_mean), fmt::format("{:.1f}", b.bit_rpm_mean));
+  row("MSE (MPa)", fmt::format("{:.0f}", a.mse / 1e6), fmt::format("{:.0f}", b.mse / 1e6));
+  row("stick-slip severity", fmt::format("{:.2f}", a.stick_slip_severity), fmt::format("{:.2f}", b.stick_slip_severity));
+  row("bounces", fmt::format("{}", a.bounce_count), fmt::format("{}", b.bounce_count));
+  out += "verdicts:\n";
+  out += fmt::format("  stick-slip: {}\n", stick_slip_verdict(a.stick_slip_severity));
+  out += fmt::format("  bit bounce: {}\n", bounce_verdict(a.bounce_count, a.time_off_bottom, 0.0));
+  if (vard) out += fmt::format("  VARD transmissibility to the bit: {:.2f}\n", a.vard_transmissibility);
+  if (r.without_tool && b.mean_rop > 0) {
+    out += fmt::format("  VARD gain: ROP x{:.3f} ({:+.1f}%), MSE {:+.1f}%\n", a.mean_rop / b.mean_rop,
+                       100 * (a.mean_rop / b.mean_rop - 1), 100 * (a.mse / b.mse - 1));
+  }
+  if (r.ring_rop_cv) out += fmt::format("  ring ROP spread (CV, as loaded): {:.2f}\n", *r.ring_rop_cv);
+  if (r.imbalance_fraction) {
+    out += fmt::format("  lateral imbalance: {:.1f}% of WOB{}\n", 100 * *r.imbalance_fraction,
+                       *r.imbalance_fraction > 0.05 ? " — whirl tendency" : " (balanced)");
+  }
+  if (r.uncovered_rings && *r.uncovered_rings > 0) out += fmt::format("  uncovered rings: {} — a core is left\n", *r.uncovered_rings);
+  for (const auto& d : r.dem) {
+    out += fmt::format("  DEM check, cutter {}: mean depth DEM {:.3f} ± {:.3f} mm, table quasi-static {:.3f} mm "
+                       "(static {:.3f} mm): {:+.1f}%\n",
+                       d.number, d.depth_dem_m * 1e3, d.depth_dem_stderr_m * 1e3, d.depth_quasi_static_m * 1e3,
+                       d.depth_static_m * 1e3,
+                       d.depth_quasi_static_m > 0 ? 100 * (d.depth_dem_m / d.depth_quasi_static_m - 1) : 0.0);
+  }
+  std::fputs(out.c_str(), stdout);
+  std::fflush(stdout);
+}
+
+}  // namespace drillsim::app

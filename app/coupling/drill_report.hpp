@@ -1,0 +1,33 @@
+#pragma once
+// The short report a drilling engineer reads at the end of a drill run: ROP, WOB at the bit,
+// torque, MSE, the stability verdicts, the VARD gain, and the DEM check when it ran.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/coupling/dem_check.hpp"
+#include "drillstring/drill_figures.hpp"
+#include "drillstring/drill_setup.hpp"
+
+namespace drillsim::app {
+
+struct DrillReport {
+  std::string string_name, layout;
+  double bit_radius = 0;
+  drillstring::VardExcitation vard;
+  drillstring::DrillFigures with_tool;
+  std::optional<drillstring::DrillFigures> without_tool;
+  std::vector<DemCheckCutter> dem;
+  // Bit-model stability at the nominal point (as-loaded share), when the bit model is the bit.
+  std::optional<double> ring_rop_cv, imbalance_fraction;
+  std::optional<std::size_t> uncovered_rings;
+};
+
+/// Verdicts in words, with the thresholds they use (docs/tutorial.md explains them).
+std::string stick_slip_verdict(double severity);
+std::string bounce_verdict(long bounces, double time_off_bottom, double duration);
+
+/// Prints the report to stdout (always, also with --quiet: it is the result).
+void print_drill_report(const DrillReport& r);
+
+}  // namespace drillsim::app

@@ -1,0 +1,35 @@
+# The quickstart: Carthage limestone, the shipped surrogate table, the 8.5 in six-blade PDC bit on
+# the 2500 m field string, drilling at 80 kN and 120 rpm under 20 MPa bottomhole pressure, with an
+# axial oscillation (VARD) tool at 16 Hz — and the same string again without it.
+#   drillsim run configs/scenes/quickstart.yaml          (about a minute on a 2-core machine)
+# It prints a short report (ROP, MSE, torque, stability verdicts, the VARD gain) and draws its plots
+# into out/quickstart/. No DEM runs here: the table serves (see configs/scenes/drill_dem_check.yaml).
+scene: drill
+drillstring: ../drillstrings/field_2500m.yaml
+bit:
+  kind: bit_model
+  layout: ../bits/pdc_8.5in_6blade.yaml
+  table: ../../tables/synthetic_carthage.h5
+  model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
+  share: as_loaded
+vard:
+  frequency: 16 Hz
+  amplitude: 30 kN
+  ramp_time: 1 s
+compare_without_vard: true
+operation:
+  wob: 80 kN
+  rpm: 120
+  bhp: 20 MPa
+  start: steady
+  hook: {mode: hook_load}
+  top_drive: {mode: stiff}
+contact:
+  stiffness: 1 GN/m
+  damping: 200000 Ns/m
+solver:
+  preset: default
+time:
+  duration: 20 s
+  output_interval: 1 ms
+  steady_after: 5 s
