@@ -140,9 +140,10 @@ def snapshot_plots(out, f, summary):
         ba, bb = g["bond_a"][:], g["bond_b"][:]
         poly = g["cutter_xy_m"][:] * 1e3
         tip = poly[0]
-        # A window around the cutter: from 25 mm behind to 25 mm ahead, full depth.
+        # A window around the cutter: 35 mm behind to 30 mm ahead, from below the tip to above the surface.
         x0, x1 = tip[0] - 35, tip[0] + 30
-        y0, y1 = max(0.0, surface - 35), surface + 14
+        y0 = max(0.0, min(surface - 25, tip[1] - 8))
+        y1 = max(surface + 14, poly[:, 1].max() + 2)
         sel = (x > x0 - 3) & (x < x1 + 3) & (y > y0 - 3)
         fig, ax = plt.subplots(figsize=(11, 11 * (y1 - y0) / (x1 - x0) + 0.8))
         bonded = np.zeros(len(x), dtype=int)
@@ -166,7 +167,8 @@ def snapshot_plots(out, f, summary):
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
         depth = surface - tip[1]
-        ax.set_title(f"t = {t*1e3:.1f} ms — tip depth {depth:.2f} mm; pale grains: intact bonds, grey: debonded",
+        ax.set_title(f"t = {t*1e3:.1f} ms — tip depth {depth:.2f} mm; pale grains: bonded, grey: all bonds broken; "
+                     "dots: where bonds broke",
                      fontsize=10)
         ax.legend(loc="lower left", fontsize=8, framealpha=0.9)
         fig.tight_layout()

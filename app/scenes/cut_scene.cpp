@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "app/scenes/scene_factories.hpp"
+#include "core/error.hpp"
 #include "core/progress.hpp"
 #include "cutter_dem/cutting/cut_config.hpp"
 #include "cutter_dem/cutting/cut_output.hpp"
@@ -33,7 +34,21 @@ class CutScene : public Scene {
     Progress progress("cut", 1.0, "");
     dem::cutting::CutRunOptions opt;
     opt.progress = [&](double f, const std::string& note) { progress.update(f, note); };
-    dem::cutting::CutResult r = dem::cutting::run_cut(s, sp, opt);
+    dem::cutting::CutResult partial;
+    opt.partial = &partial;
+    dem::cutting::CutResult r;
+    try {
+      r = dem::cutting::run_cut(s, sp, opt);
+    } catch (const SimulationError&) {
+      // Keep what the failed run did (e.g. the descent to the bottom) for plotting: `drillsim plot`.
+      progress.finish("failed");
+      if (!partial.series.time_s.empty()) {
+        partial.specimen_reused = reused;
+        if (ctx.process == 0) dem::cutting::write_cut_results(ctx.out_dir, s, partial, yaml_);
+        dem::cutting::fill_cut_summary(summary, s, partial);
+      }
+      throw;
+    }
     r.specimen_reused = reused;
     progress.finish(r.stop_reason);
     if (ctx.process == 0) dem::cutting::write_cut_results(ctx.out_dir, s, r, yaml_);

@@ -223,43 +223,32 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
           t, tip.x - tip_x));
   };
 
-  // Settle: F and P ramped up, the cutter damped, no horizontal motion.
-  const double t_settle0 = w.time();
-  while (w.time() - t_settle0 < s.settle_time) {
-    const double tau = w.time() - t_settle0;
-    const double ramp = std::min(1.0, tau / s.ramp_time);
-    step_once(ramp * s.force(0.0), ramp * s.pressure(0.0), 0.0, true);
-    if (steps % 64 == 0) check_bounds(tau - s.settle_time);
-  }
   res.snapshots.reserve(s.snapshot_times.size());
   std::vector<double> snap_times = s.snapshot_times;
   std::sort(snap_times.begin(), snap_times.end());
   std::size_t next_snap = 0;
-
-  // Cut.
-  const double t0 = w.time();
-  res.cut_start_world_time_s = t0;
   CutSeries& S = res.series;
   double depth_integral = 0.0, fh_acc = 0.0, fv_acc = 0.0, acc_time = 0.0, next_sample = 0.0;
-  double prev_depth = surface - cutter_tip(w, cutter).y;
+  double t = 0.0, distance = 0.0, t0 = 0.0, prev_depth = 0.0;
+  std::string stop = "duration";
   std::unordered_set<ParticleId> cleaning_decided;
   Random clean_rng(Random::derive(s.material.seed, 0xc1ea));
-  auto sample = [&](double t) {
+  auto sample = [&](double tt) {
     const Point tip = cutter_tip(w, cutter);
     const double depth = surface - tip.y;
-    S.time_s.push_back(t);
+    S.time_s.push_back(tt);
     S.tip_x_m.push_back(tip.x);
     S.tip_y_m.push_back(tip.y);
     S.depth_m.push_back(depth);
-    S.running_mean_depth_m.push_back(t > 0 ? depth_integral / t : depth);
+    S.running_mean_depth_m.push_back(tt > 0 ? depth_integral / tt : depth);
     const double avg_h = acc_time > 0 ? fh_acc / acc_time : -w.bodies()[cutter.body].force_x;
     const double avg_v = acc_time > 0 ? fv_acc / acc_time : w.bodies()[cutter.body].force_y;
     S.force_horizontal_N_per_m.push_back(avg_h);
     S.force_vertical_N_per_m.push_back(avg_v);
     fh_acc = fv_acc = acc_time = 0.0;
-    S.applied_force_N_per_m.push_back(s.force(t));
-    S.speed_m_per_s.push_back(s.speed(t));
-    S.pressure_Pa.push_back(s.pressure(t));
+    S.applied_force_N_per_m.push_back(s.force(tt));
+    S.speed_m_per_s.push_back(s.speed(tt));
+    S.pressure_Pa.push_back(s.pressure(tt));
     S.pressure_force_on_cutter_y_N_per_m.push_back(pc_y);
     S.work_horizontal_J_per_m.push_back(work_h);
     S.work_vertical_J_per_m.push_back(work_v);
@@ -285,74 +274,98 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     S.energy_removed_J_per_m.push_back(d.removed);
     S.energy_residual_J_per_m.push_back(dk + ds - (input - d.friction - d.damping - d.bonds - d.removed));
   };
-  const double work_h0 = work_h, work_v0 = work_v;
-  work_h = work_v = 0.0;
-  (void)work_h0; (void)work_v0;
-  sample(0.0);
-  next_sample = s.output_interval;
-  double t = 0.0, distance = 0.0;
-  std::string stop = "duration";
-  long last_progress = 0;
-  for (;;) {
-    if (next_snap < snap_times.size() && t >= snap_times[next_snap] - 1e-12) {
-      res.snapshots.push_back(snapshot_of(w, cutter, s.cutter, t));
-      ++next_snap;
+  auto finish = [&](const std::string& why) {
+    res.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    res.steps = steps;
+    res.particle_steps_per_second = res.loop_seconds > 0 ? particle_steps / res.loop_seconds : 0.0;
+    res.timestep_s = w.timestep();
+    res.critical_timestep_s = w.critical_timestep();
+    res.cracks.assign(w.broken_bonds().begin() + static_cast<long>(cracks0), w.broken_bonds().end());
+    res.stop_reason = why;
+    if (!S.time_s.empty()) {
+      res.figures = compute_cut_figures(S, distance);
+      res.energy_total_input_J_per_m = S.energy_input_J_per_m.back();
+      res.energy_total_residual_J_per_m = S.energy_residual_J_per_m.back();
     }
-    if (s.stop.duration > 0 && t >= s.stop.duration - 1e-12) { stop = "duration"; break; }
-    if (s.stop.cut_length > 0 && distance >= s.stop.cut_length) { stop = "cut_length"; break; }
-    const double v = s.speed(t);
-    step_once(s.force(t), s.pressure(t), v, false);
-    const double dt = w.timestep();
-    t = w.time() - t0;
-    distance += v * dt;
-    const double depth = surface - cutter_tip(w, cutter).y;
-    depth_integral += 0.5 * (depth + prev_depth) * dt;
-    prev_depth = depth;
-    fh_acc += -w.bodies()[cutter.body].force_x * dt;
-    fv_acc += w.bodies()[cutter.body].force_y * dt;
-    acc_time += dt;
-    if (t >= next_sample - 1e-12) {
-      sample(t);
-      next_sample += s.output_interval;
-      if (s.stop.stderr_tolerance > 0 && t >= s.stop.min_duration && S.size() % 50 == 0) {
-        const SteadyStateEstimate est = steady_state(S.depth_m);
-        if (est.batches >= 10 && est.mean > 0 && est.stderr_ / est.mean < s.stop.stderr_tolerance) {
-          stop = "stderr_tolerance";
-          break;
+  };
+  try {
+    // Settle: F and P ramped up, the cutter damped, no horizontal motion.
+    const double t_settle0 = w.time();
+    while (w.time() - t_settle0 < s.settle_time) {
+      const double tau = w.time() - t_settle0;
+      const double ramp = std::min(1.0, tau / s.ramp_time);
+      step_once(ramp * s.force(0.0), ramp * s.pressure(0.0), 0.0, true);
+      if (steps % 64 == 0) check_bounds(tau - s.settle_time);
+    }
+
+    // Cut.
+    t0 = w.time();
+    res.cut_start_world_time_s = t0;
+    prev_depth = surface - cutter_tip(w, cutter).y;
+    const double work_h0 = work_h, work_v0 = work_v;
+    work_h = work_v = 0.0;
+    (void)work_h0; (void)work_v0;
+    sample(0.0);
+    next_sample = s.output_interval;
+    long last_progress = 0;
+    for (;;) {
+      if (next_snap < snap_times.size() && t >= snap_times[next_snap] - 1e-12) {
+        res.snapshots.push_back(snapshot_of(w, cutter, s.cutter, t));
+        ++next_snap;
+      }
+      if (s.stop.duration > 0 && t >= s.stop.duration - 1e-12) { stop = "duration"; break; }
+      if (s.stop.cut_length > 0 && distance >= s.stop.cut_length) { stop = "cut_length"; break; }
+      const double v = s.speed(t);
+      step_once(s.force(t), s.pressure(t), v, false);
+      const double dt = w.timestep();
+      t = w.time() - t0;
+      distance += v * dt;
+      const double depth = surface - cutter_tip(w, cutter).y;
+      depth_integral += 0.5 * (depth + prev_depth) * dt;
+      prev_depth = depth;
+      fh_acc += -w.bodies()[cutter.body].force_x * dt;
+      fv_acc += w.bodies()[cutter.body].force_y * dt;
+      acc_time += dt;
+      if (t >= next_sample - 1e-12) {
+        sample(t);
+        next_sample += s.output_interval;
+        if (s.stop.stderr_tolerance > 0 && t >= s.stop.min_duration && S.size() % 50 == 0) {
+          const SteadyStateEstimate est = steady_state(S.depth_m);
+          if (est.batches >= 10 && est.mean > 0 && est.stderr_ / est.mean < s.stop.stderr_tolerance) {
+            stop = "stderr_tolerance";
+            break;
+          }
         }
       }
-    }
-    if (steps % 64 == 0) check_bounds(t);
-    if (s.cleaning_fraction > 0 && steps % 1000 == 0) {
-      std::vector<int> bonded(w.particles().size(), 0);
-      for (const auto& b : w.bonds()) { ++bonded[w.index_of(b.a)]; ++bonded[w.index_of(b.b)]; }
-      const Point tip = cutter_tip(w, cutter);
-      const double behind = tip.x - s.cutter.length - 2.0 * r_max;
-      const Particles& P = w.particles();
-      for (std::size_t k = 0; k < P.size(); ++k) {
-        if (bonded[k] || P.x[k] > behind || P.y[k] < tip.y - 2.0 * r_max) continue;
-        if (!cleaning_decided.insert(P.id[k]).second) continue;
-        // Decided once per particle, in storage order (deterministic: the order is a function of the state).
-        if (clean_rng.uniform() < s.cleaning_fraction) w.remove_particle(P.id[k]);
+      if (steps % 64 == 0) check_bounds(t);
+      if (s.cleaning_fraction > 0 && steps % 1000 == 0) {
+        std::vector<int> bonded(w.particles().size(), 0);
+        for (const auto& b : w.bonds()) { ++bonded[w.index_of(b.a)]; ++bonded[w.index_of(b.b)]; }
+        const Point tip = cutter_tip(w, cutter);
+        const double behind = tip.x - s.cutter.length - 2.0 * r_max;
+        const Particles& P = w.particles();
+        for (std::size_t k = 0; k < P.size(); ++k) {
+          if (bonded[k] || P.x[k] > behind || P.y[k] < tip.y - 2.0 * r_max) continue;
+          if (!cleaning_decided.insert(P.id[k]).second) continue;
+          // Decided once per particle, in storage order (deterministic: the order is a function of the state).
+          if (clean_rng.uniform() < s.cleaning_fraction) w.remove_particle(P.id[k]);
+        }
+      }
+      if (options.progress && steps - last_progress >= 2000) {
+        last_progress = steps;
+        const double frac = s.stop.duration > 0 ? t / s.stop.duration : distance / s.stop.cut_length;
+        options.progress(std::min(1.0, frac), fmt::format("depth {:.2f} mm", 1e3 * depth));
       }
     }
-    if (options.progress && steps - last_progress >= 2000) {
-      last_progress = steps;
-      const double frac = s.stop.duration > 0 ? t / s.stop.duration : distance / s.stop.cut_length;
-      options.progress(std::min(1.0, frac), fmt::format("depth {:.2f} mm", 1e3 * depth));
+    if (S.time_s.back() < t - 1e-12) sample(t);
+  } catch (const SimulationError& e) {
+    if (options.partial) {
+      finish(std::string("failed: ") + e.what());
+      *options.partial = res;
     }
+    throw;
   }
-  if (S.time_s.back() < t - 1e-12) sample(t);
-  res.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  res.steps = steps;
-  res.particle_steps_per_second = res.loop_seconds > 0 ? particle_steps / res.loop_seconds : 0.0;
-  res.timestep_s = w.timestep();
-  res.critical_timestep_s = w.critical_timestep();
-  res.cracks.assign(w.broken_bonds().begin() + static_cast<long>(cracks0), w.broken_bonds().end());
-  res.stop_reason = stop;
-  res.figures = compute_cut_figures(S, distance);
-  res.energy_total_input_J_per_m = S.energy_input_J_per_m.back();
-  res.energy_total_residual_J_per_m = S.energy_residual_J_per_m.back();
+  finish(stop);
   (void)damper_work;
   return res;
 }

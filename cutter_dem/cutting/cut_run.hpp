@@ -15,6 +15,9 @@ namespace drillsim::dem::cutting {
 struct CutRunOptions {
   /// Called now and then from the running thread with the fraction done and a note (may be empty).
   std::function<void(double, const std::string&)> progress;
+  /// When given, a run that fails (SimulationError) leaves here what it had done so far (series,
+  /// figures over it, cracks, snapshots; stop_reason "failed: ...") before the error is rethrown.
+  CutResult* partial = nullptr;
 };
 
 /// The cut on the cached genesis specimen of `s` (made and stored in the cache when missing).

@@ -1,0 +1,19 @@
+# A cut under a tabulated force read from CSV (configs/profiles/cutter_force_record.csv: time in s, force in
+# MN/m; linear between samples, held after the end), otherwise the reference cut.
+#   drillsim run configs/scenes/cut_profile_csv.yaml --out out/cut_csv
+scene: cut
+fidelity: default            # coarse | default | fine (R_min, specimen, duration, timestep safety)
+material: ../materials/carthage_limestone.yaml
+specimen:
+  length: 300 mm
+  depth: 50 mm
+  radius_min: 1 mm
+cutter: ../cutters/pdc_13mm_20deg.yaml
+loading:
+  force: {csv: ../profiles/cutter_force_record.csv, unit: MN/m, time_column: 0, value_column: 1}
+  speed: 2 m/s
+  pressure: 0 MPa
+stop:
+  duration: 0.125 s
+output:
+  snapshot_times: [0 s, 0.03 s, 0.0625 s, 0.125 s]

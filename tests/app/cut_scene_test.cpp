@@ -1,0 +1,63 @@
+// The cut scene refuses bad scenes before any work starts, naming the key: a negative force, a
+// force frequency whose period spans only a few timesteps, a profile file that is missing or
+// malformed. The shipped cut scenes validate.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scene_with_force(const std::string& name, const std::string& force) {
+  const fs::path dir = fs::temp_directory_path() / "drillsim_cut_scene_test";
+  fs::create_directories(dir);
+  const std::string src = DRILLSIM_SOURCE_DIR;
+  std::ofstream(dir / (name + ".yaml")) << "scene: cut\n"
+                                        << "material: " << src << "/configs/materials/carthage_limestone.yaml\n"
+                                        << "cutter: " << src << "/configs/cutters/pdc_13mm_20deg.yaml\n"
+                                        << "loading:\n  force: " << force << "\n  speed: 2 m/s\n";
+  return dir / (name + ".yaml");
+}
+
+}  // namespace
+
+TEST(CutScene, NegativeForceIsRefusedNamingTheKey) {
+  const auto r = drillsim::testing::run_drillsim("validate " + scene_with_force("negative", "-1 MN/m").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("loading.force"), std::string::npos) << r.output;
+}
+
+TEST(CutScene, FrequencyFasterThanTheTimestepIsRefused) {
+  const auto r = drillsim::testing::run_drillsim(
+      "validate " + scene_with_force("fast", "{mean: 1 MN/m, amplitude: 0.2, frequency: 2 MHz}").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("timesteps"), std::string::npos) << r.output;
+}
+
+TEST(CutScene, MissingProfileFileIsRefused) {
+  const auto r = drillsim::testing::run_drillsim(
+      "validate " + scene_with_force("missing", "{csv: no_such_profile.csv, unit: MN/m}").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no_such_profile.csv"), std::string::npos) << r.output;
+}
+
+TEST(CutScene, MalformedProfileFileIsRefusedNamingTheLine) {
+  const fs::path scene = scene_with_force("malformed", "{csv: malformed.csv, unit: MN/m}");
+  std::ofstream(scene.parent_path() / "malformed.csv") << "time_s,force\n0,1\n0.001,one\n";
+  const auto r = drillsim::testing::run_drillsim("validate " + scene.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("malformed.csv"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("3"), std::string::npos) << r.output;  // the bad line
+}
+
+TEST(CutScene, ShippedCutScenesValidate) {
+  const std::string src = DRILLSIM_SOURCE_DIR;
+  for (const char* s : {"cut_carthage", "cut_carthage_bhp20", "cut_carthage_vard300", "cut_profile_csv"}) {
+    const auto r = drillsim::testing::run_drillsim("validate " + src + "/configs/scenes/" + s + ".yaml");
+    EXPECT_EQ(r.exit_code, 0) << s << ": " << r.output;
+  }
+}

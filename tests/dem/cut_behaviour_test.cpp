@@ -1,0 +1,133 @@
+// Small, fast cuts (R_min 1 mm, 70 x 30 mm, 6 mm cutter, 10 ms) showing what the cut model must do:
+//   - the depth falls as the bottomhole pressure rises;
+//   - the energy account closes (input = Δstored + dissipated, to a small residual);
+//   - the cutter never passes through the rock or the walls;
+//   - a sine force profile is applied with its mean, amplitude and frequency, and the rock carries it;
+//   - reaching the specimen bottom stops the run with a message saying so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "core/error.hpp"
+#include "cut_test_util.hpp"
+
+namespace drillsim::dem::cutting {
+
+namespace {
+
+const CutResult& cut_at(double force, double pressure) {
+  static std::map<std::pair<double, double>, CutResult> done;
+  auto it = done.find({force, pressure});
+  if (it == done.end()) {
+    CutSetup s = test_cuts::small_cut(force);
+    s.pressure = TimeProfile::constant(pressure);
+    s.snapshot_times = {0.0, 0.0025, 0.005, 0.0075, 0.01};
+    it = done.emplace(std::make_pair(force, pressure), run_cut(s)).first;
+  }
+  return it->second;
+}
+
+bool inside_convex(const std::array<Point, 4>& poly, double x, double y) {
+  for (int e = 0; e < 4; ++e) {
+    const Point a = poly[e], b = poly[(e + 1) % 4];
+    if ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0) return false;
+  }
+  return true;
+}
+
+/// Amplitude of the component at frequency f of samples y(t) (least squares on sin and cos).
+double amplitude_at(const std::vector<double>& t, const std::vector<double>& y, double f, double* mean) {
+  double m = 0;
+  for (double v : y) m += v;
+  m /= static_cast<double>(y.size());
+  double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = std::sin(2 * M_PI * f * t[i]), c = std::cos(2 * M_PI * f * t[i]);
+    ss += s * s; sc += s * c; cc += c * c; ys += (y[i] - m) * s; yc += (y[i] - m) * c;
+  }
+  const double det = ss * cc - sc * sc;
+  const double a = (ys * cc - yc * sc) / det, b = (yc * ss - ys * sc) / det;
+  if (mean) *mean = m;
+  return std::hypot(a, b);
+}
+
+}  // namespace
+
+TEST(CutBehaviour, DepthFallsAsBottomholePressureRises) {
+  const CutResult& dry = cut_at(0.4e6, 0.0);
+  const CutResult& wet = cut_at(0.4e6, 30e6);
+  EXPECT_GT(dry.figures.mean_cut_depth_m, 2e-3);
+  EXPECT_LT(wet.figures.mean_cut_depth_m, 0.5 * dry.figures.mean_cut_depth_m)
+      << "BHP 0: " << dry.figures.mean_cut_depth_m << " m, 30 MPa: " << wet.figures.mean_cut_depth_m << " m";
+  EXPECT_LT(wet.figures.final_cut_depth_m, dry.figures.final_cut_depth_m);
+}
+
+TEST(CutBehaviour, MeanHorizontalForceIsPositiveOnceTheDepthIsEstablished) {
+  const CutResult& r = cut_at(0.4e6, 0.0);
+  EXPECT_GT(r.figures.mean_horizontal_force_N_per_m, 0.0);
+  EXPECT_GT(r.figures.mean_horizontal_force_N_per_m, 2.0 * r.figures.mean_horizontal_force_stderr_N_per_m);
+}
+
+TEST(CutBehaviour, EnergyAccountCloses) {
+  for (double p : {0.0, 30e6}) {
+    const CutResult& r = cut_at(0.4e6, p);
+    const CutSeries& s = r.series;
+    EXPECT_GT(r.energy_total_input_J_per_m, 100.0);
+    EXPECT_LT(r.figures.energy_residual_fraction, 0.02) << "BHP " << p;
+    EXPECT_GE(s.energy_friction_J_per_m.back(), 0.0);
+    EXPECT_GE(s.energy_damping_J_per_m.back(), 0.0);
+    EXPECT_GE(s.energy_bonds_J_per_m.back(), 0.0);
+    // The cutter's work (ME) is most of the input once the cut is under way.
+    const double me = s.work_horizontal_J_per_m.back() + s.work_vertical_J_per_m.back();
+    EXPECT_GT(me, 0.5 * (s.energy_input_J_per_m.back() - s.energy_input_J_per_m.front()));
+  }
+}
+
+TEST(CutBehaviour, CutterNeverPassesThroughRockOrWalls) {
+  for (double p : {0.0, 30e6}) {
+    const CutResult& r = cut_at(0.4e6, p);
+    ASSERT_EQ(r.snapshots.size(), 5u);
+    for (const CutSnapshot& s : r.snapshots)
+      for (std::size_t k = 0; k < s.x.size(); ++k) {
+        EXPECT_FALSE(inside_convex(s.cutter, s.x[k], s.y[k])) << "grain centre inside the cutter at t = " << s.time;
+        EXPECT_GT(s.x[k], 0.0);
+        EXPECT_LT(s.x[k], r.box_x1);
+        EXPECT_GT(s.y[k], 0.0);
+      }
+  }
+}
+
+TEST(CutBehaviour, SineForceIsAppliedWithItsMeanAmplitudeAndFrequency) {
+  CutSetup s = test_cuts::small_cut(0.3e6);
+  const double f = 500.0, mean = 0.3e6, amp = 0.2;
+  s.force = TimeProfile::sines(mean, {{amp, f, 0.0}});
+  const CutResult r = run_cut(s);
+  const CutSeries& S = r.series;
+  // Whole periods only (10 ms = 5 periods).
+  double m = 0;
+  const double a = amplitude_at(S.time_s, S.applied_force_N_per_m, f, &m);
+  EXPECT_NEAR(m, mean, 0.01 * mean);
+  EXPECT_NEAR(a, amp * mean, 0.01 * amp * mean);
+  // The frequency: the 500 Hz component dominates its neighbours.
+  EXPECT_GT(a, 5 * amplitude_at(S.time_s, S.applied_force_N_per_m, 0.6 * f, nullptr));
+  EXPECT_GT(a, 5 * amplitude_at(S.time_s, S.applied_force_N_per_m, 1.5 * f, nullptr));
+  // The rock carries it: the vertical reaction has the applied mean and oscillates with it.
+  double mv = 0;
+  const double av = amplitude_at(S.time_s, S.force_vertical_N_per_m, f, &mv);
+  EXPECT_NEAR(mv, mean, 0.1 * mean);
+  EXPECT_GT(av, 0.5 * amp * mean);
+}
+
+TEST(CutBehaviour, ReachingTheSpecimenBottomStopsTheRunWithAMessage) {
+  CutSetup s = test_cuts::small_cut(2e6, 0.02);
+  s.specimen.depth = 0.015;
+  try {
+    run_cut(s);
+    FAIL() << "the cutter should have reached the bottom";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("reached the bottom of the specimen"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace drillsim::dem::cutting
