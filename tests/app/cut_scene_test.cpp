@@ -33,7 +33,7 @@ TEST(CutScene, NegativeForceIsRefusedNamingTheKey) {
 
 TEST(CutScene, FrequencyFasterThanTheTimestepIsRefused) {
   const auto r = drillsim::testing::run_drillsim(
-      "validate " + scene_with_force("fast", "{mean: 1 MN/m, amplitude: 0.2, frequency: 2 MHz}").string());
+      "validate " + scene_with_force("fast", "{mean: 1 MN/m, amplitude: 0.2, frequency: 2000 kHz}").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("timesteps"), std::string::npos) << r.output;
 }
