@@ -1,5 +1,7 @@
 #include "cutter_dem/cutting/cut_config.hpp"
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "core/time_profile_config.hpp"
 #include "cutter_dem/material/material_config.hpp"
@@ -87,6 +89,14 @@ CutSetup read_cut_setup(const Config& root) {
   const double end = s.stop.duration > 0 ? s.stop.duration : 0.0;
   s.snapshot_times = out.quantity_list("snapshot_times", Quantity::Time,
                                        std::vector<double>{0.0, 0.25 * end, 0.5 * end, end}, Bounds::non_negative());
+  // Profiles the DEM cannot resolve are refused here, naming their key (validate() checks again).
+  const double dt = estimated_timestep(s);
+  for (const auto& [key, prof] : {std::pair<const char*, const TimeProfile*>{"force", &s.force}, {"speed", &s.speed},
+                                  {"pressure", &s.pressure}})
+    if (prof->shortest_period() < 20.0 * dt)
+      ld.fail(key, fmt::format("the profile {} has a period of {:.3g} s, only {:.1f} timesteps of about {:.3g} s: "
+                               "the DEM cannot follow it (need at least 20 timesteps per period)",
+                               prof->describe(), prof->shortest_period(), prof->shortest_period() / dt, dt));
   try {
     s.validate();
   } catch (const InputError& e) {

@@ -36,6 +36,7 @@ TEST(CutScene, FrequencyFasterThanTheTimestepIsRefused) {
       "validate " + scene_with_force("fast", "{mean: 1 MN/m, amplitude: 0.2, frequency: 2000 kHz}").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("timesteps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("loading.force"), std::string::npos) << r.output;
 }
 
 TEST(CutScene, MissingProfileFileIsRefused) {
