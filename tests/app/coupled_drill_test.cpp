@@ -1,0 +1,106 @@
+// The coupled drill scene (table -> bit model -> drillstring -> per-cutter DEM): the quickstart's
+// steady part agrees with the bit model at the same WOB and RPM; per-cutter forces sum to the bit's
+// WOB at every output time; a named cutter's DEM run receives the profile it was given; a missing
+// table is bad input before any work.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "core/hdf5_io.hpp"
+
+using drillsim::testing::run_drillsim;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kConfigs = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "drillsim_coupled_test" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+nlohmann::json summary_of(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+double interp(const std::vector<double>& t, const std::vector<double>& v, double x) {
+  if (x <= t.front()) return v.front();
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (x <= t[i]) return v[i - 1] + (x - t[i - 1]) / (t[i] - t[i - 1]) * (v[i] - v[i - 1]);
+  }
+  return v.back();
+}
+}  // namespace
+
+TEST(CoupledDrill, QuickstartSteadyPartAgreesWithTheBitModelAndForcesSumToWob) {
+  const fs::path d = scratch("quickstart");
+  const auto r = run_drillsim("run " + kConfigs + "quickstart.yaml --quiet --no-plots --out " + d.string() +
+                              " --set time.duration=8s --set time.steady_after=3s");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("VARD gain"), std::string::npos) << r.output;  // the printed report
+  const auto s = summary_of(d);
+  EXPECT_FALSE(s.at("ran_dem").get<bool>());  // the table serves: no DEM
+  // The run without the tool drills in steady state at the bit model's point (the surface is a
+  // tabulated version of the same model, so agreement is to its interpolation error).
+  const double bit_rop = s.at("steady_bit_rop_m_per_h").get<double>();
+  const double drill_rop = s.at("without_vard_mean_rop_m_per_h").get<double>();
+  EXPECT_NEAR(drill_rop, bit_rop, 0.02 * bit_rop);
+  EXPECT_NEAR(s.at("without_vard_wob_mean_N").get<double>(), 80e3, 0.01 * 80e3);
+
+  const drillsim::h5::Reader h(d / "results.h5");
+  std::vector<std::size_t> shape;
+  const auto F = h.read("/cutters/force_N", &shape);
+  const auto wob = h.read("/series/wob_N");
+  ASSERT_EQ(shape.size(), 2u);
+  ASSERT_EQ(shape[1], wob.size());
+  EXPECT_EQ(shape[0], static_cast<std::size_t>(s.at("bit_cutters").get<int>()));
+  double worst = 0;
+  for (std::size_t k = 0; k < wob.size(); ++k) {
+    double sum = 0;
+    for (std::size_t i = 0; i < shape[0]; ++i) sum += F[i * shape[1] + k];
+    worst = std::max(worst, std::abs(sum - wob[k]) / std::max(1.0, std::abs(wob[k])));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(CoupledDrill, NamedCutterDemRunReceivesItsProfile) {
+  const fs::path d = scratch("dem_check");
+  const auto r = run_drillsim("run " + kConfigs + "drill_dem_check.yaml --quiet --no-plots --out " + d.string() +
+                              " --set time.duration=4s --set time.steady_after=2s --set dem_check.window=0.01s"
+                              " --set dem_check.cut.stop.duration=0.01s --set dem_check.cutters=[12] --set operation.bhp=0MPa");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary_of(d);
+  EXPECT_TRUE(s.at("ran_dem").get<bool>());
+  const drillsim::h5::Reader h(d / "dem_check.h5");
+  const auto pt = h.read("/cutter_12/profile_time_s");
+  const auto pf = h.read("/cutter_12/profile_force_N_per_m");
+  const auto dt = h.read("/cutter_12/dem_time_s");
+  const auto df = h.read("/cutter_12/dem_applied_force_N_per_m");
+  ASSERT_GT(dt.size(), 10u);
+  // The DEM's applied force is the profile (sampled over each output interval).
+  double worst = 0, scale = 0;
+  for (double f : pf) scale = std::max(scale, f);
+  for (std::size_t k = 0; k < dt.size(); ++k) worst = std::max(worst, std::abs(df[k] - interp(pt, pf, dt[k])));
+  EXPECT_LT(worst, 0.02 * scale) << "largest difference " << worst << " N/m";
+  // Both estimates are reported side by side (their agreement is a physics question of the cut
+  // scene, checked there, not a property of the coupling).
+  EXPECT_TRUE(s.contains("dem_check_cutter12_depth_dem_m"));
+  EXPECT_GT(s.at("dem_check_cutter12_depth_quasi_static_m").get<double>(), 0.0);
+  EXPECT_TRUE(s.contains("dem_check_cutter12_dem_minus_quasi_static_fraction"));
+}
+
+TEST(CoupledDrill, MissingTableIsBadInputBeforeAnyWork) {
+  const fs::path d = scratch("missing");
+  const auto r = run_drillsim("run " + kConfigs + "quickstart.yaml --quiet --out " + d.string() +
+                              " --set bit.table=/nonexistent/table.h5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bit.table"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  EXPECT_FALSE(fs::exists(d / "results.h5"));
+}
