@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -56,10 +57,11 @@ void expect_same_table(const fs::path& a, const fs::path& b) {
   }
 }
 
-// The uninterrupted one-process table, made once for the tests that compare against it.
+// The uninterrupted one-process table, made once per test process (ctest runs each test in its own
+// process, several at a time, so the folder is named by the process id).
 const fs::path& reference_table() {
   static const fs::path ref = [] {
-    const fs::path d = scratch("reference");
+    const fs::path d = scratch("reference-" + std::to_string(::getpid()));
     const auto r = run_drillsim("run " + kScene + sets(d, " --threads 2"));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d / "t.h5";
