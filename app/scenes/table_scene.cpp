@@ -64,8 +64,8 @@ class TableScene : public Scene {
     dem::run_sweep(
         s_.plan, store, [&setup](const dem::SweepRun& r) { return dem::run_table_case(setup.base, r); },
         {ctx.process, ctx.process_count, ctx.threads});
+    if (const MpiSession* mpi = MpiSession::current()) mpi->barrier();  // every process has finished its runs
     const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (const MpiSession* mpi = MpiSession::current()) mpi->barrier();
     if (ctx.process != 0) return;
     summary.set("reused", false);
     summary.set("runs_ran", s_.plan.run_count() - finished_before);  // by all processes
