@@ -72,18 +72,10 @@ void write_cut_results(const std::filesystem::path& dir, const CutSetup& setup, 
     for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
       const CutSnapshot& s = r.snapshots[k];
       const std::string g = fmt::format("/snapshots/{:03d}", k);
-      w.write(g + "/x_m", s.x);
-      w.write(g + "/y_m", s.y);
-      w.write(g + "/radius_m", s.radius);
-      w.write(g + "/vx_m_per_s", s.vx);
-      w.write(g + "/vy_m_per_s", s.vy);
-      w.write_int(g + "/id", {s.id.begin(), s.id.end()});
-      w.write_int(g + "/bond_a", {s.bond_a.begin(), s.bond_a.end()});
-      w.write_int(g + "/bond_b", {s.bond_b.begin(), s.bond_b.end()});
+      write_particle_snapshot(w, g, s);
       std::vector<double> poly;
       for (const Point& p : s.cutter) { poly.push_back(p.x); poly.push_back(p.y); }
       w.write(g + "/cutter_xy_m", poly, {4, 2});
-      w.attribute(g, "time_s", s.time);
     }
     const CutFigures& f = r.figures;
     w.attribute("/", "surface_y_m", r.surface_y_m);

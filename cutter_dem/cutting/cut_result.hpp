@@ -10,6 +10,7 @@
 
 #include "cutter_dem/cutting/cutter_geometry.hpp"
 #include "cutter_dem/engine/broken_bond.hpp"
+#include "cutter_dem/engine/particle_snapshot.hpp"
 
 namespace drillsim::dem::cutting {
 
@@ -33,11 +34,8 @@ struct CutSeries {
   std::size_t size() const { return time_s.size(); }
 };
 
-struct CutSnapshot {
-  double time = 0;                              // s of cutting (negative: before the cut)
-  std::vector<double> x, y, radius, vx, vy;
-  std::vector<std::uint32_t> id;
-  std::vector<std::uint32_t> bond_a, bond_b;    // intact bonds, indices into the arrays
+/// The particles (time: s of cutting, negative before the cut) and the cutter's outline.
+struct CutSnapshot : ParticleSnapshot {
   std::array<Point, 4> cutter{};
 };
 

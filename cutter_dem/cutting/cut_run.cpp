@@ -67,14 +67,8 @@ double local_top(const Particles& P, double x0, double x1) {
 
 CutSnapshot snapshot_of(World& w, const CutterHandle& cutter, const CutterGeometry& g, double t) {
   CutSnapshot s;
-  const Particles& P = w.particles();
-  s.time = t;
-  s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy;
-  s.id.assign(P.id.begin(), P.id.end());
-  for (const auto& b : w.bonds()) {
-    s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(b.a)));
-    s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b.b)));
-  }
+  static_cast<ParticleSnapshot&>(s) = ParticleSnapshot::of(w);
+  s.time = t;  // of cutting, not the world's clock
   s.cutter = cutter_outline(g, cutter_tip(w, cutter));
   return s;
 }

@@ -1,23 +1,10 @@
 #include "cutter_dem/ucs/ucs_output.hpp"
 
 #include "core/hdf5_io.hpp"
+#include "cutter_dem/engine/particle_snapshot.hpp"
 #include "cutter_dem/engine/vtk_writer.hpp"
 
 namespace drillsim::dem {
-
-namespace {
-void write_snapshot(h5::Writer& w, const std::string& group, const ParticleSnapshot& s) {
-  w.write(group + "/x_m", s.x);
-  w.write(group + "/y_m", s.y);
-  w.write(group + "/radius_m", s.radius);
-  w.write(group + "/vx_m_per_s", s.vx);
-  w.write(group + "/vy_m_per_s", s.vy);
-  w.write_int(group + "/id", {s.id.begin(), s.id.end()});
-  w.write_int(group + "/bond_a", {s.bond_a.begin(), s.bond_a.end()});
-  w.write_int(group + "/bond_b", {s.bond_b.begin(), s.bond_b.end()});
-  w.attribute(group, "time_s", s.time);
-}
-}  // namespace
 
 void write_ucs_results(const std::filesystem::path& dir, const UcsResult& r, const Specimen& s,
                        const std::string& recipe_yaml) {
@@ -44,9 +31,9 @@ void write_ucs_results(const std::filesystem::path& dir, const UcsResult& r, con
   w.write_int("/cracks/mode", mode);  // 1 tensile, 2 shear
   w.write_int("/cracks/particle_a", a);
   w.write_int("/cracks/particle_b", b);
-  write_snapshot(w, "/start", r.start);
-  write_snapshot(w, "/peak", r.peak);
-  write_snapshot(w, "/end", r.end);
+  write_particle_snapshot(w, "/start", r.start);
+  write_particle_snapshot(w, "/peak", r.peak);
+  write_particle_snapshot(w, "/end", r.end);
   w.attribute("/", "youngs_modulus_Pa", r.figures.youngs_modulus);
   w.attribute("/", "poisson_ratio", r.figures.poisson_ratio);
   w.attribute("/", "ucs_Pa", r.figures.ucs);

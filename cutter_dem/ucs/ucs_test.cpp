@@ -10,18 +10,6 @@
 
 namespace drillsim::dem {
 
-ParticleSnapshot ParticleSnapshot::of(const World& w) {
-  ParticleSnapshot s;
-  const Particles& P = w.particles();
-  s.time = w.time();
-  s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy; s.id = P.id;
-  for (const auto& b : w.bonds()) {
-    s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(b.a)));
-    s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b.b)));
-  }
-  return s;
-}
-
 namespace {
 
 struct Extent { double x0, x1, y0, y1; };

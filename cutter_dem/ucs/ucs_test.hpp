@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cutter_dem/engine/particle_snapshot.hpp"
 #include "cutter_dem/engine/world.hpp"
 #include "cutter_dem/genesis/specimen.hpp"
 #include "cutter_dem/material/material.hpp"
@@ -20,14 +21,6 @@
 namespace drillsim::dem {
 
 /// Particle state kept for snapshots and pictures.
-struct ParticleSnapshot {
-  double time = 0;
-  std::vector<double> x, y, radius, vx, vy;
-  std::vector<std::uint32_t> id;
-  std::vector<std::uint32_t> bond_a, bond_b;  // intact bonds, as indices into the arrays
-  static ParticleSnapshot of(const World& w);
-};
-
 struct UcsResult {
   UcsCurve curve;
   UcsFigures figures;
