@@ -53,6 +53,8 @@ void BM_BondedCompression(benchmark::State& state) {
   const double n = static_cast<double>(w.particles().size());
   state.counters["particles"] = n;
   state.counters["bonds_per_particle"] = static_cast<double>(w.bond_count()) / n;
+  state.counters["contacts_per_particle"] = static_cast<double>(w.contact_count()) / n;
+  state.counters["near_pairs_per_particle"] = static_cast<double>(w.verlet_pair_count()) / n;
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * 200.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["bytes_per_particle"] = static_cast<double>(w.memory_bytes()) / n;

@@ -45,6 +45,9 @@ void World::add_bond(ParticleId a, ParticleId b, const BondProperties& props) {
   bprops_.push_back(props);
   bforces_.push_back({});
   balive_.push_back(1);
+  bshear_.push_back(0.0);  // the pair's contact state moves here from the Verlet list at the rebuild
+  bcoef_.push_back({});
+  coefficients_stale_ = true;
   rebuild_requested_ = true;
 }
 
@@ -125,30 +128,34 @@ std::vector<World::BondView> World::bonds() const {
   return out;
 }
 
+std::vector<PairKey> World::verlet_pair_keys() const {
+  std::vector<PairKey> keys(pkey_);
+  keys.insert(keys.end(), bonded_near_keys_.begin(), bonded_near_keys_.end());
+  return keys;
+}
+
+namespace {
+bool touching(const Particles& p, std::uint32_t i, std::uint32_t j) {
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
+  return dx * dx + dy * dy < rs * rs;
+}
+}  // namespace
+
 std::size_t World::contact_count() const {
   std::size_t n = 0;
-  for (std::size_t q = 0; q < pi_.size(); ++q) {
-    const auto i = pi_[q], j = pj_[q];
-    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
-    n += (dx * dx + dy * dy < rs * rs);
-  }
+  for (std::size_t q = 0; q < pi_.size(); ++q) n += touching(p_, pi_[q], pj_[q]);
+  for (std::size_t b = 0; b < bi_.size(); ++b) n += touching(p_, bi_[b], bj_[b]);  // bonded (or just broken) pairs
   return n;
 }
 
 std::vector<int> World::coordination() const {
   std::vector<int> c(p_.size(), 0);
-  for (std::size_t q = 0; q < pi_.size(); ++q) {
-    const auto i = pi_[q], j = pj_[q];
-    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
-    if (dx * dx + dy * dy < rs * rs) { ++c[i]; ++c[j]; }
-  }
-  for (std::size_t b = 0; b < balive_.size(); ++b) {
-    if (!balive_[b]) continue;
-    // A bonded pair counts once: only when it is not also touching.
-    const auto i = bi_[b], j = bj_[b];
-    const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
-    if (dx * dx + dy * dy >= rs * rs) { ++c[i]; ++c[j]; }
-  }
+  for (std::size_t q = 0; q < pi_.size(); ++q)
+    if (touching(p_, pi_[q], pj_[q])) { ++c[pi_[q]]; ++c[pj_[q]]; }
+  // A bonded pair counts once, touching or not; a pair whose bond broke since the rebuild only
+  // when it touches.
+  for (std::size_t b = 0; b < bi_.size(); ++b)
+    if (balive_[b] || touching(p_, bi_[b], bj_[b])) { ++c[bi_[b]]; ++c[bj_[b]]; }
   return c;
 }
 
@@ -160,13 +167,14 @@ EnergyAccount World::energy() const {
     e.kinetic += 0.5 * p_.mass[k] * (p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k]) +
                  0.5 * inertia * p_.omega[k] * p_.omega[k];
   }
-  for (std::size_t q = 0; q < pi_.size(); ++q) {
-    const auto i = pi_[q], j = pj_[q];
+  auto pair_strain = [&](std::uint32_t i, std::uint32_t j, double shear) {
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
     const double overlap = rs - std::sqrt(dx * dx + dy * dy);
     const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(p_.radius[i], p_.radius[j]) / rs;
-    e.contact_strain += contact_strain_energy(overlap, pshear_[q], kn, kn / contact_.stiffness_ratio);
-  }
+    return contact_strain_energy(overlap, shear, kn, kn / contact_.stiffness_ratio);
+  };
+  for (std::size_t q = 0; q < pi_.size(); ++q) e.contact_strain += pair_strain(pi_[q], pj_[q], pshear_[q]);
+  for (std::size_t b = 0; b < bi_.size(); ++b) e.contact_strain += pair_strain(bi_[b], bj_[b], bshear_[b]);
   for (std::size_t c = 0; c < wc_p_.size(); ++c) {
     const Wall& w = walls_[wc_wall_[c]];
     const auto k = wc_p_[c];
@@ -187,14 +195,15 @@ std::size_t World::memory_bytes() const {
   std::size_t n = 0;
   auto add = [&](const auto& v) { n += v.capacity() * sizeof(v[0]); };
   for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.theta, &p_.omega, &p_.fx, &p_.fy, &p_.torque, &p_.fext_x,
-                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &pfx_, &pfy_, &pfs_,
+                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &bshear_, &pfx_, &pfy_, &pfs_,
                   &bfx_, &bfy_, &bti_, &btj_, &wc_shear_, &wc_fx_, &wc_fy_, &wc_torque_, &wc_kn_,
                   &wc_work_, &wc_slip_, &wc_dash_, &unit_slip_, &unit_dash_, &chunk_damp_, &chunk_grav_,
                   &chunk_ext_, &chunk_v2_})
     add(*v);
   add(p_.id); add(index_of_id_); add(pi_); add(pj_); add(pkey_); add(pcoef_); add(touch_list_); add(gstart_);
   add(gentry_); add(wc_touch_);
-  add(unit_broken_); add(chunk_bad_); add(bid_a_); add(bid_b_); add(bi_); add(bj_); add(bprops_); add(bforces_);
+  add(unit_broken_); add(chunk_bad_); add(bid_a_); add(bid_b_); add(bi_); add(bj_); add(bprops_); add(bforces_); add(bcoef_);
+  add(bonded_near_keys_);
   add(balive_); add(wc_wall_); add(wc_p_); add(wc_key_); add(broken_);
   return n;
 }

@@ -6,7 +6,8 @@
 //               (re-sorts particles into cell order, carries contact state over by pair key,
 //               removes escaped/removed particles and broken bonds, recomputes Δt)
 //   forces      linear contact with friction on every Verlet pair (contact_law.hpp), parallel
-//               bonds and their failure (bond_law.hpp), particle-wall contacts
+//               bonds and their failure (bond_law.hpp) together with the contact of each bonded
+//               pair, particle-wall contacts
 //   integrate   each particle gathers the forces of its pairs across blocks and of its walls,
 //               then local damping + central-difference update; divergence check
 //   walls       the step's sums (energies, wall and body forces, cracks), then the walls move:
@@ -114,9 +115,11 @@ class World {
   std::size_t removed_count() const { return removed_total_; }
   const std::vector<ParticleId>& removed_ids() const { return removed_ids_; }
   long rebuild_count() const { return rebuilds_; }
-  std::size_t verlet_pair_count() const { return pi_.size(); }
-  /// Keys of the pairs in the Verlet list (every pair closer than R_A + R_B + skin at the last rebuild).
-  const std::vector<PairKey>& verlet_pair_keys() const { return pkey_; }
+  /// Pairs within R_A + R_B + skin at the last rebuild: the Verlet list's and the bonded ones'.
+  std::size_t verlet_pair_count() const { return pi_.size() + bonded_near_keys_.size(); }
+  /// Keys of every pair closer than R_A + R_B + skin at the last rebuild: the Verlet list's, then
+  /// the bonded pairs' (whose contacts are computed with their bonds, not in the Verlet list).
+  std::vector<PairKey> verlet_pair_keys() const;
   double skin() const { return skin_; }
 
   EnergyAccount energy() const;
@@ -130,6 +133,7 @@ class World {
   void rebuild();
   void remove_pending_particles();
   void sort_into_cells();
+  void order_bonds_by_storage();
   void build_pairs();
   void build_wall_candidates();
   void build_gather_lists();
@@ -159,6 +163,9 @@ class World {
   std::vector<std::int64_t> index_of_id_;
 
   // Verlet pairs (storage indices, i < j), their keys and contact state, per-pair results.
+  // A pair with an intact bond is not in the Verlet list: its contact is computed with its bond
+  // (one geometry, one scatter), and stays with the bond entry until the next rebuild even if the
+  // bond breaks; then its shear state moves into the Verlet list by pair key.
   std::vector<std::uint32_t> pi_, pj_;
   std::vector<PairKey> pkey_;
   std::vector<double> pshear_;
@@ -182,7 +189,11 @@ class World {
   std::vector<std::uint32_t> bi_, bj_;
   std::vector<BondProperties> bprops_;
   std::vector<BondForces> bforces_;
-  std::vector<std::uint8_t> balive_;
+  std::vector<std::uint8_t> balive_;  // 1 intact; 2/3 broke this step (tensile/shear); 0 broken
+  std::vector<double> bshear_;                // contact shear state of the bonded pair (as pshear_)
+  std::vector<PairCoefficients> bcoef_;       // contact k_n, c_n of the bonded pair (as pcoef_)
+  std::vector<PairKey> bonded_near_keys_;     // bonded pairs within the Verlet cut-off at the last rebuild
+  // Cross-block bonds: force on i (x, y) and torques on i and j, contact and bond together.
   std::vector<double> bfx_, bfy_, bti_, btj_;
 
   // Wall candidates (wall, storage index) with their shear state, and this step's results:

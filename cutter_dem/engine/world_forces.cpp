@@ -1,5 +1,6 @@
-// The force phase of a step: particle contacts, parallel bonds and wall contacts, run by every
-// thread of the step's team on its share of the work units, with no barrier in between.
+// The force phase of a step: particle contacts, parallel bonds (each with its pair's contact) and
+// wall contacts, run by every thread of the step's team on its share of the work units, with no
+// barrier in between.
 // Pairs and bonds inside a block of storage are scattered onto the particles by the block's owner;
 // pairs and bonds across blocks, and wall contacts, write per-pair arrays that each particle
 // gathers in the motion phase (world_integrate.cpp) — the same additions in the same order for
@@ -88,18 +89,21 @@ inline void divide_two(double a, double b, double d, double& qa, double& qb) {
 #endif
 }
 
-/// True when the bond certainly does not fail this step, judged with one division: the stresses
-/// from reciprocals are within a few ulps of bond_failure's quotients, far inside the margin, so
-/// a bond that passes would pass bond_failure too (and any other goes to bond_failure itself).
+/// True when the bond certainly does not fail this step, judged without a division: bond_failure's
+/// two criteria multiplied through by A·I (tensile) and A (shear), both positive,
+///   −F̄_n I + |M̄| R̄ A < σ̄_c A I,      |F̄_s| < c̄ A + F̄_n tan φ̄,
+/// with a relative margin far above the few ulps by which these products and bond_failure's
+/// quotients can differ: a bond that passes would pass bond_failure too, and any other goes to
+/// bond_failure itself (so the failure decision is bond_failure's, bit for bit).
 inline bool surely_intact(const BondForces& f, const BondProperties& p) {
-  constexpr double kMargin = 1e-12;  // relative; the reciprocal route errs by ~1e-15
-  const double inv = 1.0 / (p.area * p.inertia);
-  const double inv_area = p.inertia * inv, inv_inertia = p.area * inv;
-  const double sn = -f.normal * inv_area, sm = std::fabs(f.moment) * p.radius * inv_inertia;
-  const double tau = std::fabs(f.shear) * inv_area, sn_tan = sn * p.tan_friction_angle;
-  const bool tensile_ok = sn + sm + kMargin * (std::fabs(sn) + sm) < p.tensile_strength;
+  constexpr double kMargin = 1e-12;  // relative; the two routes differ by ~1e-15
+  const double area_inertia = p.area * p.inertia;
+  const double sn = -f.normal * p.inertia, sm = std::fabs(f.moment) * p.radius * p.area;
+  const double limit_t = p.tensile_strength * area_inertia;
+  const bool tensile_ok = sn + sm + kMargin * (std::fabs(sn) + sm + std::fabs(limit_t)) < limit_t;
+  const double tau = std::fabs(f.shear), limit_s = p.cohesion * p.area + f.normal * p.tan_friction_angle;
   const bool shear_ok =
-      tau * (1.0 + kMargin) < p.cohesion - sn_tan - kMargin * (std::fabs(p.cohesion) + std::fabs(sn_tan));
+      tau + kMargin * (tau + std::fabs(p.cohesion * p.area) + std::fabs(f.normal * p.tan_friction_angle)) < limit_s;
   return tensile_ok && shear_ok;  // false for NaN or overflow too: then bond_failure decides
 }
 
@@ -148,6 +152,12 @@ void World::compute_pair_coefficients() {
     const ContactCoefficients c = coefficients(contact_, p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j]);
     pcoef_[q] = {c.kn, c.cn};
   }
+  bcoef_.resize(bi_.size());
+  for (std::size_t b = 0; b < bi_.size(); ++b) {
+    const std::uint32_t i = bi_[b], j = bj_[b];
+    const ContactCoefficients c = coefficients(contact_, p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j]);
+    bcoef_[b] = {c.kn, c.cn};
+  }
   coefficients_stale_ = false;
 }
 
@@ -168,36 +178,70 @@ void World::forces_kernel(const Team& team) {
   Particles& P = p_;
   std::vector<PendingCrack>& cracks = pending_cracks_[static_cast<std::size_t>(team.id)];
 
-  // One bond: updates its forces, returns 1 when it breaks (marked 2 tensile / 3 shear, recorded
-  // by finish_step with the crack position of this step); fx, fy on i, torques on i and j.
+  // One bonded pair (its bond intact, or broken since the last rebuild): the contact, when the
+  // two disks overlap, and the intact bond, on one geometry; fx, fy on i (on j the opposite),
+  // torques on i and j. Returns 1 when the bond breaks (marked 2 tensile / 3 shear, recorded by
+  // finish_step with the crack position of this step); a bond that breaks carries no force from
+  // that step on, its pair's contact goes on.
   // (always_inline: called from two loops, GCC kept it out of line and passed the results through memory)
-  auto bond = [&](std::size_t b, double& fx, double& fy, double& ti, double& tj)
-                  __attribute__((always_inline)) -> int {
+  auto bonded_pair = [&](std::size_t b, double& fx, double& fy, double& ti, double& tj, double& slip, double& dash)
+                         __attribute__((always_inline)) -> int {
     fx = fy = ti = tj = 0.0;
-    if (balive_[b] != 1) return 0;
     const std::uint32_t i = bi_[b], j = bj_[b];
-    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], d = sqrt_nonneg(dx * dx + dy * dy);
-    double nx = 1.0, ny = 0.0;
+    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], d2 = dx * dx + dy * dy;
+    const double ri = P.radius[i], rj = P.radius[j], rs = ri + rj;
+    const bool intact = balive_[b] == 1, touching = d2 < rs * rs;
+    if (!touching && bshear_[b] != 0.0) {  // the contact just ended
+      if constexpr (kTrack) slip += released_energy(P, i, j, bshear_[b], m, dt);
+      bshear_[b] = 0.0;
+    }
+    if (!intact && !touching) return 0;
+    const double d = sqrt_nonneg(d2);
+    double nx = 1.0, ny = 0.0;  // coincident centres: any direction will do
     if (d > 0.0) divide_two(dx, dy, d, nx, ny);
-    const double tx = -ny, ty = nx, ri = P.radius[i], rj = P.radius[j];
+    const double tx = -ny, ty = nx;
     const double dvx = P.vx[j] - P.vx[i], dvy = P.vy[j] - P.vy[i];
     const double vn = dvx * nx + dvy * ny;
     const double vt = dvx * tx + dvy * ty - (P.omega[i] * ri + P.omega[j] * rj);
-    const BondForces f = update_bond(bforces_[b], bprops_[b], vn, vt, P.omega[j] - P.omega[i], dt);
-    bforces_[b] = f;
-    const BondFailure fail = surely_intact(f, bprops_[b]) ? BondFailure::None : bond_failure(f, bprops_[b]);
-    if (fail != BondFailure::None) {
-      balive_[b] = static_cast<std::uint8_t>(1 + static_cast<int>(fail));
-      // Midpoint of the gap (or overlap) between the two surfaces, on the line of centres.
-      const double s = d > 0.0 ? (ri + 0.5 * (d - ri - rj)) / d : 0.0;
-      cracks.push_back({b, P.x[i] + s * dx, P.y[i] + s * dy});
-      return 1;
+    double normal = 0.0, shear = 0.0, moment = 0.0;  // on i: -normal n + shear t, torque ri shear + moment
+    if (touching) {
+      ContactCoefficients c;
+      c.kn = bcoef_[b].kn;
+      c.ks = c.kn * (1.0 / m.stiffness_ratio);
+      c.friction = m.friction;
+      c.cn = bcoef_[b].cn;
+      if (m.shear_damping_ratio > 0.0) {
+        const double mi = P.mass[i], mj = P.mass[j], meff = mi * mj / (mi + mj);
+        c.cs = 2.0 * m.shear_damping_ratio * std::sqrt(meff * c.ks);
+      }
+      const ContactResponse r = linear_contact(rs - d, vn, vt, bshear_[b], c, dt);
+      bshear_[b] = r.shear_spring;
+      normal = r.normal;
+      shear = r.shear;
+      if constexpr (kTrack) { slip += r.slip_energy; dash += r.dashpot_energy; }
     }
-    fx = -f.normal * nx + f.shear * tx;
-    fy = -f.normal * ny + f.shear * ty;
-    ti = ri * f.shear + f.moment;
-    tj = rj * f.shear - f.moment;
-    return 0;
+    int broke = 0;
+    if (intact) {
+      const BondForces f = update_bond(bforces_[b], bprops_[b], vn, vt, P.omega[j] - P.omega[i], dt);
+      bforces_[b] = f;
+      const BondFailure fail = surely_intact(f, bprops_[b]) ? BondFailure::None : bond_failure(f, bprops_[b]);
+      if (fail == BondFailure::None) {
+        normal += f.normal;
+        shear += f.shear;
+        moment = f.moment;
+      } else {
+        balive_[b] = static_cast<std::uint8_t>(1 + static_cast<int>(fail));
+        // Midpoint of the gap (or overlap) between the two surfaces, on the line of centres.
+        const double s = d > 0.0 ? (ri + 0.5 * (d - ri - rj)) / d : 0.0;
+        cracks.push_back({b, P.x[i] + s * dx, P.y[i] + s * dy});
+        broke = 1;
+      }
+    }
+    fx = -normal * nx + shear * tx;
+    fy = -normal * ny + shear * ty;
+    ti = ri * shear + moment;
+    tj = rj * shear - moment;
+    return broke;
   };
 
   team.share(nblock, [&](std::size_t blk) {
@@ -228,10 +272,12 @@ void World::forces_kernel(const Team& team) {
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
     }
     if (open) { P.fx[cur] = ax; P.fy[cur] = ay; P.torque[cur] = at; }
+    // (A register run over the lower partner, as for the pairs, was measured slower: a grain is
+    // the lower partner of only one or two bonds, so the run breaks at a mispredicted branch.)
     int broken = 0;
     for (std::size_t b = block_bond_start_[blk]; b < block_bond_start_[blk + 1]; ++b) {
       double fx, fy, ti, tj;
-      broken += bond(b, fx, fy, ti, tj);
+      broken += bonded_pair(b, fx, fy, ti, tj, slip, dash);
       const std::uint32_t i = bi_[b], j = bj_[b];
       P.fx[i] += fx; P.fy[i] += fy; P.torque[i] += ti;
       P.fx[j] -= fx; P.fy[j] -= fy; P.torque[j] += tj;
@@ -261,10 +307,11 @@ void World::forces_kernel(const Team& team) {
   unit += ncc;
   team.share(nbc, [&](std::size_t ch) {
     int broken = 0;
+    double slip = 0.0, dash = 0.0;
     const std::size_t end = std::min(nbcross, (ch + 1) * kListChunk);
     for (std::size_t c = ch * kListChunk; c < end; ++c)
-      broken += bond(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c]);
-    unit_slip_[unit + ch] = 0.0; unit_dash_[unit + ch] = 0.0; unit_broken_[unit + ch] = broken;
+      broken += bonded_pair(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c], slip, dash);
+    unit_slip_[unit + ch] = slip; unit_dash_[unit + ch] = dash; unit_broken_[unit + ch] = broken;
   });
   unit += nbc;
   // Wall contacts: results per candidate, summed onto walls and bodies in candidate order by

@@ -52,6 +52,9 @@ void World::rebuild() {
   Carried contacts, wall_contacts;
   for (std::size_t q = 0; q < pi_.size(); ++q)
     if (pshear_[q] != 0.0) contacts.emplace_back(pkey_[q], pshear_[q]);
+  // Bonded pairs' contacts, intact or broken since the last rebuild (a pair is in one list only).
+  for (std::size_t b = 0; b < bshear_.size(); ++b)
+    if (bshear_[b] != 0.0) contacts.emplace_back(pair_key(bid_a_[b], bid_b_[b]), bshear_[b]);
   for (std::size_t c = 0; c < wc_p_.size(); ++c)
     if (wc_shear_[c] != 0.0) wall_contacts.emplace_back(wc_key_[c], wc_shear_[c]);
   std::sort(contacts.begin(), contacts.end());
@@ -60,7 +63,7 @@ void World::rebuild() {
   remove_pending_particles();
   if (p_.size() == 0) {
     pi_.clear(); pj_.clear(); pkey_.clear(); pshear_.clear(); wc_p_.clear(); wc_wall_.clear(); wc_key_.clear();
-    wc_shear_.clear(); bi_.clear(); bj_.clear(); partition_into_blocks(); build_gather_lists();
+    wc_shear_.clear(); bi_.clear(); bj_.clear(); bshear_.clear(); bonded_near_keys_.clear(); partition_into_blocks(); build_gather_lists();
     compute_pair_coefficients(); dt_critical_ = std::numeric_limits<double>::infinity();
     if (settings_.fixed_timestep > 0) dt_ = settings_.fixed_timestep;
     rebuild_requested_ = false;
@@ -72,10 +75,14 @@ void World::rebuild() {
 
   parallel_ = p_.size() >= settings_.min_parallel_particles;
   sort_into_cells();
+  order_bonds_by_storage();
   build_pairs();
   partition_into_blocks();
   pshear_.resize(pi_.size());
   for (std::size_t q = 0; q < pi_.size(); ++q) pshear_[q] = contacts.empty() ? 0.0 : find_carried(contacts, pkey_[q]);
+  bshear_.resize(bi_.size());
+  for (std::size_t b = 0; b < bi_.size(); ++b)
+    bshear_[b] = contacts.empty() ? 0.0 : find_carried(contacts, pair_key(bid_a_[b], bid_b_[b]));
 
   build_wall_candidates();
   wc_shear_.resize(wc_p_.size());
@@ -185,11 +192,49 @@ void World::sort_into_cells() {
   bi_.resize(bid_a_.size()); bj_.resize(bid_a_.size());
 }
 
+void World::order_bonds_by_storage() {
+  // By the nearer partner's storage slot, then the other's: the bond loop then walks the
+  // particle arrays forwards, as the pair loop does (bonds come in the order they were made).
+  const std::size_t nb = bi_.size();
+  std::vector<std::uint64_t> key(nb);
+  for (std::size_t b = 0; b < nb; ++b)
+    key[b] = (static_cast<std::uint64_t>(std::min(bi_[b], bj_[b])) << 32) | std::max(bi_[b], bj_[b]);
+  std::vector<std::uint32_t> order(nb);
+  for (std::size_t b = 0; b < nb; ++b) order[b] = static_cast<std::uint32_t>(b);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  auto apply = [&order](auto& v) {
+    auto copy = v;
+    for (std::size_t b = 0; b < order.size(); ++b) v[b] = copy[order[b]];
+  };
+  apply(bi_); apply(bj_); apply(bid_a_); apply(bid_b_); apply(bprops_); apply(bforces_); apply(balive_);
+}
+
 void World::build_pairs() {
   const CellGrid& g = grid_;
   const std::size_t n = p_.size();
-  pi_.clear(); pj_.clear();
+  pi_.clear(); pj_.clear(); bonded_near_keys_.clear();
   pi_.reserve(3 * n); pj_.reserve(3 * n);
+  // Bonded partners of each particle (the later one in storage, every bond once): such a pair
+  // is left out of the Verlet list, its contact is computed with its bond.
+  std::vector<std::uint32_t> bstart(n + 1, 0), bpartner(bi_.size());
+  for (std::size_t b = 0; b < bi_.size(); ++b) ++bstart[std::min(bi_[b], bj_[b]) + 1];
+  for (std::size_t k = 0; k < n; ++k) bstart[k + 1] += bstart[k];
+  {
+    std::vector<std::uint32_t> fill(bstart.begin(), bstart.end() - 1);
+    for (std::size_t b = 0; b < bi_.size(); ++b) bpartner[fill[std::min(bi_[b], bj_[b])]++] = std::max(bi_[b], bj_[b]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    std::sort(bpartner.begin() + bstart[k], bpartner.begin() + bstart[k + 1]);
+    if (std::adjacent_find(bpartner.begin() + bstart[k], bpartner.begin() + bstart[k + 1]) !=
+        bpartner.begin() + bstart[k + 1])
+      throw SimulationError(fmt::format("particle {} is bonded twice to the same partner (add_bond called twice "
+                                        "for one pair)", p_.id[k]));
+  }
+  auto bonded = [&](std::uint32_t i, std::uint32_t j) {  // i < j
+    for (std::uint32_t e = bstart[i]; e < bstart[i + 1]; ++e)
+      if (bpartner[e] == j) return true;
+    return false;
+  };
   const double skin = skin_;
   auto scan = [&](std::uint32_t i, long cx, long cy, std::uint32_t from) {
     if (cx < 0 || cx >= g.nx || cy >= g.ny) return;
@@ -197,7 +242,9 @@ void World::build_pairs() {
     const double xi = p_.x[i], yi = p_.y[i], ri = p_.radius[i] + skin;
     for (std::uint32_t j = std::max(from, g.start[c]); j < g.start[c + 1]; ++j) {
       const double dx = p_.x[j] - xi, dy = p_.y[j] - yi, cut = ri + p_.radius[j];
-      if (dx * dx + dy * dy < cut * cut) { pi_.push_back(i); pj_.push_back(j); }
+      if (!(dx * dx + dy * dy < cut * cut)) continue;
+      if (bonded(i, j)) bonded_near_keys_.push_back(pair_key(p_.id[i], p_.id[j]));
+      else { pi_.push_back(i); pj_.push_back(j); }
     }
   };
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -257,7 +304,7 @@ void World::partition_into_blocks() {
   };
   partition(pi_, pj_, block_pair_start_, cross_pair_start_, [&](auto& apply) { apply(pkey_); });
   partition(bi_, bj_, block_bond_start_, cross_bond_start_, [&](auto& apply) {
-    apply(bid_a_); apply(bid_b_); apply(bprops_); apply(bforces_); apply(balive_);
+    apply(bid_a_); apply(bid_b_); apply(bprops_); apply(bforces_); apply(balive_);  // bshear_: set after
   });
 }
 
@@ -315,8 +362,8 @@ void World::size_step_buffers() {
 }
 
 void World::compute_timestep() {
-  // Every Verlet pair counts as a contact (it may become one before the next rebuild), so the
-  // bound holds until then: k_t = Σ(k_n + k_s), k_r = Σ k_s R² over contacts and walls, plus
+  // Every Verlet pair and every bonded pair counts as a contact (it may become one before the next
+  // rebuild), so the bound holds until then: k_t = Σ(k_n + k_s), k_r = Σ k_s R² over contacts and walls, plus
   // Σ(k̄_nA + k̄_sA) and Σ(k̄_nI + k̄_sA R²) over bonds.
   const std::size_t n = p_.size();
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
@@ -330,6 +377,11 @@ void World::compute_timestep() {
   }
   for (std::size_t b = 0; b < bi_.size(); ++b) {
     const auto i = bi_[b], j = bj_[b];
+    // the pair's contact (bonded pairs are not in the Verlet list), then the bond
+    const double ri = p_.radius[i], rj = p_.radius[j];
+    const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(ri, rj) / (ri + rj), ks = kn * inv_ratio;
+    kt[i] += kn + ks; kt[j] += kn + ks;
+    kr[i] += ks * ri * ri; kr[j] += ks * rj * rj;
     const BondProperties& bp = bprops_[b];
     kt[i] += bp.kn_area + bp.ks_area; kt[j] += bp.kn_area + bp.ks_area;
     kr[i] += bp.kn_inertia + bp.ks_area * p_.radius[i] * p_.radius[i];

@@ -1,5 +1,11 @@
 // The cut depth is the output of the force: a larger vertical force cuts deeper; once the depth is
 // established the rock resists the cut (mean horizontal force positive).
+//
+// Over three specimens (seeds), because one small cut near the threshold is bimodal: at 0.15 MN/m
+// the 6 mm cutter either rides the grains (~0.5 mm) or digs in (~3 mm) depending on the
+// realisation, and which one a given seed shows changes with round-off (measured on seeds 1-4 with
+// two orders of force summation). The means over seeds are robust: ~2-3 mm at 0.15 MN/m against
+// 5-8 mm at 0.8 MN/m.
 #include <gtest/gtest.h>
 
 #include "cut_test_util.hpp"
@@ -7,18 +13,27 @@
 namespace drillsim::dem::cutting {
 
 TEST(CutDepth, GrowsWithTheVerticalForce) {
-  const CutResult low = run_cut(test_cuts::small_cut(0.15e6));
-  const CutResult high = run_cut(test_cuts::small_cut(0.4e6));
-  std::printf("low: C=%.3g mm Fh=%.3g; high: C=%.3g mm Fh=%.3g; residual %.3g %.3g steps %ld pss %.3g\n",
-              1e3 * low.figures.mean_cut_depth_m, low.figures.mean_horizontal_force_N_per_m,
-              1e3 * high.figures.mean_cut_depth_m, high.figures.mean_horizontal_force_N_per_m,
-              low.figures.energy_residual_fraction, high.figures.energy_residual_fraction, high.steps,
-              high.particle_steps_per_second);
-  EXPECT_GT(low.figures.mean_cut_depth_m, 0.0);
-  EXPECT_GT(high.figures.mean_cut_depth_m, 1.3 * low.figures.mean_cut_depth_m);
-  EXPECT_GT(high.figures.final_cut_depth_m, low.figures.final_cut_depth_m);
-  EXPECT_GT(low.figures.mean_horizontal_force_N_per_m, 0.0);
-  EXPECT_GT(high.figures.mean_horizontal_force_N_per_m, 0.0);
+  double low_mean = 0, high_mean = 0, low_final = 0, high_final = 0;
+  const int seeds = 3;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    CutSetup low_setup = test_cuts::small_cut(0.15e6), high_setup = test_cuts::small_cut(0.8e6);
+    low_setup.material.seed = high_setup.material.seed = static_cast<std::uint64_t>(seed);
+    const CutResult low = run_cut(low_setup);
+    const CutResult high = run_cut(high_setup);
+    std::printf("seed %d low: C=%.3g mm Fh=%.3g; high: C=%.3g mm Fh=%.3g; residual %.3g %.3g\n", seed,
+                1e3 * low.figures.mean_cut_depth_m, low.figures.mean_horizontal_force_N_per_m,
+                1e3 * high.figures.mean_cut_depth_m, high.figures.mean_horizontal_force_N_per_m,
+                low.figures.energy_residual_fraction, high.figures.energy_residual_fraction);
+    EXPECT_GT(low.figures.mean_cut_depth_m, 0.0) << "seed " << seed;
+    EXPECT_GT(low.figures.mean_horizontal_force_N_per_m, 0.0) << "seed " << seed;
+    EXPECT_GT(high.figures.mean_horizontal_force_N_per_m, 0.0) << "seed " << seed;
+    low_mean += low.figures.mean_cut_depth_m / seeds;
+    high_mean += high.figures.mean_cut_depth_m / seeds;
+    low_final += low.figures.final_cut_depth_m / seeds;
+    high_final += high.figures.final_cut_depth_m / seeds;
+  }
+  EXPECT_GT(high_mean, 1.5 * low_mean);
+  EXPECT_GT(high_final, low_final);
 }
 
 }  // namespace drillsim::dem::cutting

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "cutter_dem/engine/bond_law.hpp"
 #include "dem_test_util.hpp"
 
 using namespace drillsim::dem;
@@ -26,8 +27,9 @@ TEST(NeighbourList, EqualsBruteForceSearch) {
   World w = test_worlds::random_cluster(700, 5);
   w.prepare();
   const std::set<PairKey> expected = brute_force(w, w.skin());
-  const std::set<PairKey> got(w.verlet_pair_keys().begin(), w.verlet_pair_keys().end());
-  EXPECT_EQ(got.size(), w.verlet_pair_keys().size()) << "a pair listed twice";
+  const std::vector<PairKey> keys = w.verlet_pair_keys();
+  const std::set<PairKey> got(keys.begin(), keys.end());
+  EXPECT_EQ(got.size(), keys.size()) << "a pair listed twice";
   EXPECT_EQ(got, expected);
   EXPECT_GT(expected.size(), 700u);
 }
@@ -37,8 +39,31 @@ TEST(NeighbourList, HoldsEveryTouchingPairBetweenRebuilds) {
   for (int s = 0; s < 600; ++s) {
     w.step();
     if (s % 50 != 0) continue;
-    const std::set<PairKey> listed(w.verlet_pair_keys().begin(), w.verlet_pair_keys().end());
+    const std::vector<PairKey> keys = w.verlet_pair_keys();
+    const std::set<PairKey> listed(keys.begin(), keys.end());
     for (const PairKey k : brute_force(w, 0.0)) ASSERT_TRUE(listed.count(k)) << "step " << s;
   }
   EXPECT_GT(w.rebuild_count(), 1);
+}
+
+TEST(NeighbourList, ListsBondedPairsAmongTheNearPairs) {
+  // Bonded pairs are not in the Verlet list proper (their contacts are computed with their
+  // bonds) but are near pairs all the same: the keys still equal the brute-force search.
+  World w = test_worlds::random_cluster(400, 13);
+  w.prepare();
+  const Particles& P = w.particles();
+  std::size_t bonded = 0;
+  for (const PairKey k : w.verlet_pair_keys()) {
+    const auto a = static_cast<ParticleId>(k >> 32), b = static_cast<ParticleId>(k & 0xffffffffu);
+    if ((a + b) % 2 != 0) continue;  // bond about half of them
+    const double ra = P.radius[w.index_of(a)], rb = P.radius[w.index_of(b)];
+    w.add_bond(a, b, make_bond_properties(ra, rb, 5e9, 2.5, 1.0, 1e7, 1e7, 0.0));
+    ++bonded;
+  }
+  w.prepare();
+  ASSERT_GT(bonded, 100u);
+  const std::vector<PairKey> keys = w.verlet_pair_keys();
+  const std::set<PairKey> got(keys.begin(), keys.end());
+  EXPECT_EQ(got.size(), keys.size()) << "a pair listed twice";
+  EXPECT_EQ(got, brute_force(w, w.skin()));
 }
