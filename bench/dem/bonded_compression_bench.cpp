@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include "cutter_dem/benchmark/memory_use.hpp"
 #include "cutter_dem/genesis/genesis.hpp"
 #include "cutter_dem/material/bond_specimen.hpp"
 
@@ -46,6 +47,7 @@ World bonded_world() {
 }
 
 void BM_BondedCompression(benchmark::State& state) {
+  static const std::size_t rss0 = current_rss_bytes();  // before the first specimen is loaded
   omp_set_num_threads(static_cast<int>(state.range(0)));
   World w = bonded_world();
   w.run(300);  // first rebuilds, platen contact
@@ -58,6 +60,9 @@ void BM_BondedCompression(benchmark::State& state) {
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * 200.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["bytes_per_particle"] = static_cast<double>(w.memory_bytes()) / n;
+  // the whole process above its start (specimen, world, benchmark), the largest it has been so far
+  const std::size_t peak = peak_rss_bytes();
+  state.counters["peak_rss_bytes_per_particle"] = static_cast<double>(peak - std::min(peak, rss0)) / n;
 }
 BENCHMARK(BM_BondedCompression)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace

@@ -128,18 +128,25 @@ std::vector<World::BondView> World::bonds() const {
   return out;
 }
 
-std::vector<PairKey> World::verlet_pair_keys() const {
-  std::vector<PairKey> keys(pkey_);
-  keys.insert(keys.end(), bonded_near_keys_.begin(), bonded_near_keys_.end());
-  return keys;
-}
-
 namespace {
-bool touching(const Particles& p, std::uint32_t i, std::uint32_t j) {
-  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j];
+bool touching(const Particles& p, std::uint32_t i, std::uint32_t j, double skin = 0.0) {
+  const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], rs = p.radius[i] + p.radius[j] + skin;
   return dx * dx + dy * dy < rs * rs;
 }
 }  // namespace
+
+std::vector<PairKey> World::verlet_pair_keys() const {
+  std::vector<PairKey> keys(pkey_);
+  for (std::size_t b = 0; b < bi_.size(); ++b)
+    if (balive_[b] && touching(p_, bi_[b], bj_[b], skin_)) keys.push_back(pair_key(bid_a_[b], bid_b_[b]));
+  return keys;
+}
+
+std::size_t World::verlet_pair_count() const {
+  std::size_t n = pi_.size();
+  for (std::size_t b = 0; b < bi_.size(); ++b) n += balive_[b] && touching(p_, bi_[b], bj_[b], skin_);
+  return n;
+}
 
 std::size_t World::contact_count() const {
   std::size_t n = 0;
@@ -203,7 +210,6 @@ std::size_t World::memory_bytes() const {
   add(p_.id); add(index_of_id_); add(pi_); add(pj_); add(pkey_); add(pcoef_); add(touch_list_); add(gstart_);
   add(gentry_); add(wc_touch_);
   add(unit_broken_); add(chunk_bad_); add(bid_a_); add(bid_b_); add(bi_); add(bj_); add(bprops_); add(bforces_); add(bcoef_);
-  add(bonded_near_keys_);
   add(balive_); add(wc_wall_); add(wc_p_); add(wc_key_); add(broken_);
   return n;
 }

@@ -115,11 +115,12 @@ class World {
   std::size_t removed_count() const { return removed_total_; }
   const std::vector<ParticleId>& removed_ids() const { return removed_ids_; }
   long rebuild_count() const { return rebuilds_; }
-  /// Pairs within R_A + R_B + skin at the last rebuild: the Verlet list's and the bonded ones'.
-  std::size_t verlet_pair_count() const { return pi_.size() + bonded_near_keys_.size(); }
-  /// Keys of every pair closer than R_A + R_B + skin at the last rebuild: the Verlet list's, then
-  /// the bonded pairs' (whose contacts are computed with their bonds, not in the Verlet list).
+  /// Keys of the near pairs: the Verlet list's (every unbonded pair closer than R_A + R_B + skin
+  /// at the last rebuild), then the bonded pairs closer than R_A + R_B + skin now (their contacts
+  /// are computed with their bonds, outside the Verlet list). Right after a rebuild these are
+  /// exactly the pairs within the cut-off; between rebuilds they include every touching pair.
   std::vector<PairKey> verlet_pair_keys() const;
+  std::size_t verlet_pair_count() const;  // verlet_pair_keys().size()
   double skin() const { return skin_; }
 
   EnergyAccount energy() const;
@@ -192,7 +193,6 @@ class World {
   std::vector<std::uint8_t> balive_;  // 1 intact; 2/3 broke this step (tensile/shear); 0 broken
   std::vector<double> bshear_;                // contact shear state of the bonded pair (as pshear_)
   std::vector<PairCoefficients> bcoef_;       // contact k_n, c_n of the bonded pair (as pcoef_)
-  std::vector<PairKey> bonded_near_keys_;     // bonded pairs within the Verlet cut-off at the last rebuild
   // Cross-block bonds: force on i (x, y) and torques on i and j, contact and bond together.
   std::vector<double> bfx_, bfy_, bti_, btj_;
 

@@ -63,7 +63,7 @@ void World::rebuild() {
   remove_pending_particles();
   if (p_.size() == 0) {
     pi_.clear(); pj_.clear(); pkey_.clear(); pshear_.clear(); wc_p_.clear(); wc_wall_.clear(); wc_key_.clear();
-    wc_shear_.clear(); bi_.clear(); bj_.clear(); bshear_.clear(); bonded_near_keys_.clear(); partition_into_blocks(); build_gather_lists();
+    wc_shear_.clear(); bi_.clear(); bj_.clear(); bshear_.clear(); partition_into_blocks(); build_gather_lists();
     compute_pair_coefficients(); dt_critical_ = std::numeric_limits<double>::infinity();
     if (settings_.fixed_timestep > 0) dt_ = settings_.fixed_timestep;
     rebuild_requested_ = false;
@@ -212,7 +212,7 @@ void World::order_bonds_by_storage() {
 void World::build_pairs() {
   const CellGrid& g = grid_;
   const std::size_t n = p_.size();
-  pi_.clear(); pj_.clear(); bonded_near_keys_.clear();
+  pi_.clear(); pj_.clear();
   pi_.reserve(3 * n); pj_.reserve(3 * n);
   // Bonded partners of each particle (the later one in storage, every bond once): such a pair
   // is left out of the Verlet list, its contact is computed with its bond.
@@ -243,8 +243,7 @@ void World::build_pairs() {
     for (std::uint32_t j = std::max(from, g.start[c]); j < g.start[c + 1]; ++j) {
       const double dx = p_.x[j] - xi, dy = p_.y[j] - yi, cut = ri + p_.radius[j];
       if (!(dx * dx + dy * dy < cut * cut)) continue;
-      if (bonded(i, j)) bonded_near_keys_.push_back(pair_key(p_.id[i], p_.id[j]));
-      else { pi_.push_back(i); pj_.push_back(j); }
+      if (!bonded(i, j)) { pi_.push_back(i); pj_.push_back(j); }
     }
   };
   for (std::uint32_t i = 0; i < n; ++i) {
