@@ -8,6 +8,7 @@
 // with a prescribed velocity in one direction and dynamic motion (its own mass, an applied force,
 // the particles' reaction) in the other. The world reads back the total force the particles exert
 // on every wall and every body each step.
+#include <algorithm>
 #include <cstdint>
 
 namespace drillsim::dem {
@@ -25,6 +26,11 @@ struct ContactModel {
   double normal_damping_ratio = 0.0;  // PFC-style dashpot, fraction of critical: c_n = 2β sqrt(m_eff k_n)
   double shear_damping_ratio = 0.0;   // c_s = 2β_s sqrt(m_eff k_s)
 };
+
+/// k_n of the contact between disks of radii ri and rj (m) under model m, N/m (the formula above).
+inline double pair_normal_stiffness(const ContactModel& m, double ri, double rj) {
+  return m.kn + m.modulus * 2.0 * std::min(ri, rj) / (ri + rj);
+}
 
 enum class WallMotion { Fixed, Velocity, Servo, Body };
 

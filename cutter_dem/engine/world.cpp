@@ -177,7 +177,7 @@ EnergyAccount World::energy() const {
   auto pair_strain = [&](std::uint32_t i, std::uint32_t j, double shear) {
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], rs = p_.radius[i] + p_.radius[j];
     const double overlap = rs - std::sqrt(dx * dx + dy * dy);
-    const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(p_.radius[i], p_.radius[j]) / rs;
+    const double kn = pair_normal_stiffness(contact_, p_.radius[i], p_.radius[j]);
     return contact_strain_energy(overlap, shear, kn, kn / contact_.stiffness_ratio);
   };
   for (std::size_t q = 0; q < pi_.size(); ++q) e.contact_strain += pair_strain(pi_[q], pj_[q], pshear_[q]);

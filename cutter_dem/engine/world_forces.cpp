@@ -32,8 +32,7 @@ struct PairForce {
 /// roots that a given contact model does not need.
 inline ContactCoefficients coefficients(const ContactModel& m, double ri, double rj, double mi, double mj) {
   ContactCoefficients c;
-  c.kn = m.kn;
-  if (m.modulus != 0.0) c.kn += m.modulus * 2.0 * std::min(ri, rj) / (ri + rj);
+  c.kn = pair_normal_stiffness(m, ri, rj);
   c.ks = c.kn * (1.0 / m.stiffness_ratio);
   c.friction = m.friction;
   if (m.normal_gamma != 0.0 || m.normal_damping_ratio > 0.0 || m.shear_damping_ratio > 0.0) {
@@ -46,8 +45,23 @@ inline ContactCoefficients coefficients(const ContactModel& m, double ri, double
 }
 constexpr double kWallMass = std::numeric_limits<double>::infinity();
 
-/// Force of a pair that touches (d² < (R_i + R_j)², decided by the caller); kn, cn are the pair's
-/// normal stiffness and dashpot, cached at the rebuild (the same values `coefficients` gives).
+/// The coefficients of a touching pair from its k_n, c_n cached at the rebuild (the same values
+/// `coefficients` gives) and, when the model has one, its shear dashpot.
+inline ContactCoefficients cached_coefficients(const Particles& P, std::uint32_t i, std::uint32_t j,
+                                               const PairCoefficients& pc, const ContactModel& m) {
+  ContactCoefficients c;
+  c.kn = pc.kn;
+  c.ks = c.kn * (1.0 / m.stiffness_ratio);
+  c.friction = m.friction;
+  c.cn = pc.cn;
+  if (m.shear_damping_ratio > 0.0) {
+    const double mi = P.mass[i], mj = P.mass[j], meff = mi * mj / (mi + mj);
+    c.cs = 2.0 * m.shear_damping_ratio * std::sqrt(meff * c.ks);
+  }
+  return c;
+}
+
+/// Force of a pair that touches (d² < (R_i + R_j)², decided by the caller).
 inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_t j, double& shear,
                                const PairCoefficients& pc, const ContactModel& m, double dt) {
   const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], d2 = dx * dx + dy * dy;
@@ -63,16 +77,7 @@ inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_
   const double dvx = P.vx[j] - P.vx[i], dvy = P.vy[j] - P.vy[i];
   const double vn = dvx * nx + dvy * ny;
   const double vt = dvx * tx + dvy * ty - (P.omega[i] * ri + P.omega[j] * rj);
-  ContactCoefficients c;
-  c.kn = pc.kn;
-  c.ks = c.kn * (1.0 / m.stiffness_ratio);
-  c.friction = m.friction;
-  c.cn = pc.cn;
-  if (m.shear_damping_ratio > 0.0) {
-    const double mi = P.mass[i], mj = P.mass[j], meff = mi * mj / (mi + mj);
-    c.cs = 2.0 * m.shear_damping_ratio * std::sqrt(meff * c.ks);
-  }
-  const ContactResponse r = linear_contact(rs - d, vn, vt, shear, c, dt);
+  const ContactResponse r = linear_contact(rs - d, vn, vt, shear, cached_coefficients(P, i, j, pc, m), dt);
   shear = r.shear_spring;
   return {-r.normal * nx + r.shear * tx, -r.normal * ny + r.shear * ty, r.shear, r.slip_energy, r.dashpot_energy};
 }
@@ -146,18 +151,18 @@ inline std::size_t find_touching(const Particles& P, const std::vector<std::uint
 }  // namespace
 
 void World::compute_pair_coefficients() {
-  pcoef_.resize(pi_.size());
-  for (std::size_t q = 0; q < pi_.size(); ++q) {
-    const std::uint32_t i = pi_[q], j = pj_[q];
-    const ContactCoefficients c = coefficients(contact_, p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j]);
-    pcoef_[q] = {c.kn, c.cn};
-  }
-  bcoef_.resize(bi_.size());
-  for (std::size_t b = 0; b < bi_.size(); ++b) {
-    const std::uint32_t i = bi_[b], j = bj_[b];
-    const ContactCoefficients c = coefficients(contact_, p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j]);
-    bcoef_[b] = {c.kn, c.cn};
-  }
+  // the Verlet pairs', then the bonded pairs' contacts
+  auto fill = [&](std::vector<PairCoefficients>& out, const std::vector<std::uint32_t>& a,
+                  const std::vector<std::uint32_t>& b) {
+    out.resize(a.size());
+    for (std::size_t q = 0; q < a.size(); ++q) {
+      const std::uint32_t i = a[q], j = b[q];
+      const ContactCoefficients c = coefficients(contact_, p_.radius[i], p_.radius[j], p_.mass[i], p_.mass[j]);
+      out[q] = {c.kn, c.cn};
+    }
+  };
+  fill(pcoef_, pi_, pj_);
+  fill(bcoef_, bi_, bj_);
   coefficients_stale_ = false;
 }
 
@@ -205,16 +210,8 @@ void World::forces_kernel(const Team& team) {
     const double vt = dvx * tx + dvy * ty - (P.omega[i] * ri + P.omega[j] * rj);
     double normal = 0.0, shear = 0.0, moment = 0.0;  // on i: -normal n + shear t, torque ri shear + moment
     if (touching) {
-      ContactCoefficients c;
-      c.kn = bcoef_[b].kn;
-      c.ks = c.kn * (1.0 / m.stiffness_ratio);
-      c.friction = m.friction;
-      c.cn = bcoef_[b].cn;
-      if (m.shear_damping_ratio > 0.0) {
-        const double mi = P.mass[i], mj = P.mass[j], meff = mi * mj / (mi + mj);
-        c.cs = 2.0 * m.shear_damping_ratio * std::sqrt(meff * c.ks);
-      }
-      const ContactResponse r = linear_contact(rs - d, vn, vt, bshear_[b], c, dt);
+      const ContactResponse r =
+          linear_contact(rs - d, vn, vt, bshear_[b], cached_coefficients(P, i, j, bcoef_[b], m), dt);
       bshear_[b] = r.shear_spring;
       normal = r.normal;
       shear = r.shear;

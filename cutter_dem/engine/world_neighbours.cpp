@@ -193,7 +193,7 @@ void World::sort_into_cells() {
 }
 
 void World::order_bonds_by_storage() {
-  // By the nearer partner's storage slot, then the other's: the bond loop then walks the
+  // By the lower partner's storage slot, then the higher's: the bond loop then walks the
   // particle arrays forwards, as the pair loop does (bonds come in the order they were made).
   const std::size_t nb = bi_.size();
   std::vector<std::uint64_t> key(nb);
@@ -202,6 +202,10 @@ void World::order_bonds_by_storage() {
   std::vector<std::uint32_t> order(nb);
   for (std::size_t b = 0; b < nb; ++b) order[b] = static_cast<std::uint32_t>(b);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  for (std::size_t b = 1; b < nb; ++b)
+    if (key[order[b]] == key[order[b - 1]])
+      throw SimulationError(fmt::format("particles {} and {} are bonded twice (add_bond called twice for one pair)",
+                                        bid_a_[order[b]], bid_b_[order[b]]));
   auto apply = [&order](auto& v) {
     auto copy = v;
     for (std::size_t b = 0; b < order.size(); ++b) v[b] = copy[order[b]];
@@ -214,25 +218,15 @@ void World::build_pairs() {
   const std::size_t n = p_.size();
   pi_.clear(); pj_.clear();
   pi_.reserve(3 * n); pj_.reserve(3 * n);
-  // Bonded partners of each particle (the later one in storage, every bond once): such a pair
-  // is left out of the Verlet list, its contact is computed with its bond.
-  std::vector<std::uint32_t> bstart(n + 1, 0), bpartner(bi_.size());
+  // Bonded partners of each particle (the later one in storage): such a pair is left out of the
+  // Verlet list, its contact is computed with its bond. Bonds are sorted by (lower, higher) slot
+  // (order_bonds_by_storage), so each particle's partners are one run of the bond arrays.
+  std::vector<std::uint32_t> bstart(n + 1, 0);
   for (std::size_t b = 0; b < bi_.size(); ++b) ++bstart[std::min(bi_[b], bj_[b]) + 1];
   for (std::size_t k = 0; k < n; ++k) bstart[k + 1] += bstart[k];
-  {
-    std::vector<std::uint32_t> fill(bstart.begin(), bstart.end() - 1);
-    for (std::size_t b = 0; b < bi_.size(); ++b) bpartner[fill[std::min(bi_[b], bj_[b])]++] = std::max(bi_[b], bj_[b]);
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    std::sort(bpartner.begin() + bstart[k], bpartner.begin() + bstart[k + 1]);
-    if (std::adjacent_find(bpartner.begin() + bstart[k], bpartner.begin() + bstart[k + 1]) !=
-        bpartner.begin() + bstart[k + 1])
-      throw SimulationError(fmt::format("particle {} is bonded twice to the same partner (add_bond called twice "
-                                        "for one pair)", p_.id[k]));
-  }
   auto bonded = [&](std::uint32_t i, std::uint32_t j) {  // i < j
-    for (std::uint32_t e = bstart[i]; e < bstart[i + 1]; ++e)
-      if (bpartner[e] == j) return true;
+    for (std::uint32_t b = bstart[i]; b < bstart[i + 1]; ++b)
+      if (std::max(bi_[b], bj_[b]) == j) return true;
     return false;
   };
   const double skin = skin_;
@@ -370,7 +364,7 @@ void World::compute_timestep() {
   for (std::size_t q = 0; q < pi_.size(); ++q) {
     const auto i = pi_[q], j = pj_[q];
     const double ri = p_.radius[i], rj = p_.radius[j];
-    const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(ri, rj) / (ri + rj), ks = kn * inv_ratio;
+    const double kn = pair_normal_stiffness(contact_, ri, rj), ks = kn * inv_ratio;
     kt[i] += kn + ks; kt[j] += kn + ks;
     kr[i] += ks * ri * ri; kr[j] += ks * rj * rj;
   }
@@ -378,7 +372,7 @@ void World::compute_timestep() {
     const auto i = bi_[b], j = bj_[b];
     // the pair's contact (bonded pairs are not in the Verlet list), then the bond
     const double ri = p_.radius[i], rj = p_.radius[j];
-    const double kn = contact_.kn + contact_.modulus * 2.0 * std::min(ri, rj) / (ri + rj), ks = kn * inv_ratio;
+    const double kn = pair_normal_stiffness(contact_, ri, rj), ks = kn * inv_ratio;
     kt[i] += kn + ks; kt[j] += kn + ks;
     kr[i] += ks * ri * ri; kr[j] += ks * rj * rj;
     const BondProperties& bp = bprops_[b];

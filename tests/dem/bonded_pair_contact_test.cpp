@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
+#include "core/error.hpp"
 #include "cutter_dem/engine/bond_law.hpp"
 #include "cutter_dem/engine/contact_law.hpp"
 #include "cutter_dem/engine/world.hpp"
@@ -95,4 +97,16 @@ TEST(BondedPair, ContactShearStateOutlivesTheBondAndTheNextRebuild) {
   EXPECT_NEAR(fy_on_a(), cap, 1e-9 * cap) << "the contact's shear state was lost at the rebuild";
   EXPECT_EQ(p.world.verlet_pair_count(), 1u);
   EXPECT_EQ(p.world.contact_count(), 1u);
+}
+
+TEST(BondedPair, BondingOnePairTwiceIsRefused) {
+  // Two bonds on one pair would carry its contact twice.
+  Pair p = bonded_overlapping_pair(1e9);
+  p.world.add_bond(p.b, p.a, make_bond_properties(kR, kR, kModulus, kKappa, 1.0, 1e9, 1e9, 0.0));
+  try {
+    p.world.prepare();
+    FAIL() << "a doubly bonded pair was accepted";
+  } catch (const drillsim::SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("bonded twice"), std::string::npos) << e.what();
+  }
 }
