@@ -15,16 +15,24 @@
 using namespace drillsim;
 using namespace drillsim::dem;
 
-TEST(Calibration, ScalingModuliStrengthsAndStiffnessRatioHitsTargetsKeepingRatios) {
-  const Material start;  // design defaults: ν ≈ 0.4 here, far from the target
-  const UcsSettings s = test_ucs::small_settings();
-  const Specimen sp = make_specimen(GenesisRecipe::of(start, s.width, s.height, s.isotropic_stress));
+namespace {
+/// Targets the small specimen can reach from the design defaults (ν ≈ 0.4 there) within 10 steps.
+CalibrationTargets reachable_targets() {
   CalibrationTargets t;
   t.youngs_modulus = 70e9;
   t.poisson_ratio = 0.3;
   t.ucs = 90e6;
   t.tolerance = 0.05;
   t.max_iterations = 10;
+  return t;
+}
+}  // namespace
+
+TEST(Calibration, ScalingModuliStrengthsAndStiffnessRatioHitsTargetsKeepingRatios) {
+  const Material start;  // design defaults: ν ≈ 0.4 here, far from the target
+  const UcsSettings s = test_ucs::small_settings();
+  const Specimen sp = make_specimen(GenesisRecipe::of(start, s.width, s.height, s.isotropic_stress));
+  CalibrationTargets t = reachable_targets();
   const CalibrationResult r = calibrate(sp, start, s, t);
   ASSERT_TRUE(r.converged) << r.steps.size() << " steps";
   const UcsFigures& f = r.last.figures;
@@ -50,12 +58,7 @@ TEST(Calibration, SeveralRealisationsMatchTheirMeanFigures) {
   const Specimen a = make_specimen(GenesisRecipe::of(start, s.width, s.height, s.isotropic_stress));
   const Specimen b = make_specimen(GenesisRecipe::of(second, s.width, s.height, s.isotropic_stress));
   ASSERT_NE(a.x, b.x);  // two packings
-  CalibrationTargets t;
-  t.youngs_modulus = 70e9;
-  t.poisson_ratio = 0.3;
-  t.ucs = 90e6;
-  t.tolerance = 0.05;
-  t.max_iterations = 10;
+  CalibrationTargets t = reachable_targets();
   t.realisations = 2;
   const CalibrationResult r = calibrate({&a, &b}, start, s, t);
   ASSERT_TRUE(r.converged);
