@@ -10,6 +10,7 @@
 
 #include "core/surrogate_table.hpp"
 #include "core/table_consistency.hpp"
+#include "cutter_dem/code_version.hpp"
 
 namespace drillsim::app {
 namespace {
@@ -44,6 +45,10 @@ void print_surrogate_table(const h5::Reader& reader) {
               reader.has_attribute("/", "format_version") ? fmt::format("{:g}", reader.attribute_double("/", "format_version")).c_str() : "?");
   std::printf("  made by drillsim %s (%s) at %s, recipe hash %s\n", t.drillsim_version.c_str(), t.git_revision.c_str(),
               t.created_at.c_str(), t.recipe_hash.c_str());
+  const std::string_view here = dem::cut_code_version();
+  std::printf("  DEM code version %s (this build: %s%s)\n",
+              t.code_version.empty() ? "not recorded (made before versions were recorded)" : t.code_version.c_str(),
+              std::string(here).c_str(), t.code_version == here ? ", the same" : ", differs");
   std::printf("axes (fields are [%s]):\n", [&] {
     std::string s;
     for (const auto& a : t.axes()) s += (s.empty() ? "" : " x ") + std::to_string(a.size());

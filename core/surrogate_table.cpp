@@ -226,6 +226,7 @@ void SurrogateTable::write(const fs::path& file) const {
   w.attribute("/", "drillsim_version", drillsim_version.empty() ? version() : drillsim_version);
   w.attribute("/", "git_revision", git_revision.empty() ? drillsim::git_revision() : git_revision);
   w.attribute("/", "created_at", created_at.empty() ? utc_timestamp() : created_at);
+  if (!code_version.empty()) w.attribute("/", "code_version", code_version);
   w.attribute("/", "cases_failed", static_cast<std::int64_t>(cases_failed()));
   w.attribute("/", "cases_missing", static_cast<std::int64_t>(cases_missing()));
   w.commit();
@@ -343,6 +344,7 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
   t.drillsim_version = attr("drillsim_version");
   t.git_revision = attr("git_revision");
   t.created_at = attr("created_at");
+  t.code_version = attr("code_version");
   return t;
 }
 

@@ -105,6 +105,7 @@ class SurrogateTable {
   std::string recipe_hash;       // recipe_hash(recipe) unless the maker states another
   std::string drillsim_version;  // of the program that made the table (set on write when empty)
   std::string git_revision;      // idem
+  std::string code_version;      // of the code that made the cases (the DEM's cut_code_version; "" if unknown)
   std::string created_at;        // UTC time of making (set on write when empty)
   std::string source_name;       // file it was read from, for messages ("" when made in memory)
 

@@ -12,9 +12,17 @@ function(drillsim_test_suite name dir)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DRILLSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              DRILLSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # Every test reads and writes the run's own cache (specimens), never the user's: see fresh_cache.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${dir})
+                       PROPERTIES LABELS ${dir} ENVIRONMENT "DRILLSIM_CACHE_DIR=${DRILLSIM_TEST_CACHE}"
+                                  FIXTURES_REQUIRED fresh_cache)
 endfunction()
+
+# Each ctest run starts from an empty cache, as a newcomer's machine does: this fixture empties
+# build/test-cache before any test that needs it runs (ctest adds it to any selection of tests).
+set(DRILLSIM_TEST_CACHE ${CMAKE_BINARY_DIR}/test-cache)
+add_test(NAME fresh_cache COMMAND ${CMAKE_COMMAND} -E rm -rf ${DRILLSIM_TEST_CACHE})
+set_tests_properties(fresh_cache PROPERTIES FIXTURES_SETUP fresh_cache)
 
 drillsim_test_suite(test_core core drillsim_core)
 drillsim_test_suite(test_dem dem drillsim_dem)

@@ -10,6 +10,7 @@
 #include "core/hdf5_io.hpp"
 #include "core/progress.hpp"
 #include "core/surrogate_table.hpp"
+#include "cutter_dem/code_version.hpp"
 #include "cutter_dem/sweep/run_store.hpp"
 #include "cutter_dem/sweep/sweep_runner.hpp"
 #include "cutter_dem/sweep/table_assembly.hpp"
@@ -18,7 +19,10 @@ namespace drillsim::app {
 namespace fs = std::filesystem;
 
 TablePlan::TablePlan(dem::TableSweepSetup s)
-    : sweep(std::move(s)), recipe(dem::table_recipe(sweep)), hash(recipe_hash(recipe)) {}
+    : sweep(std::move(s)),
+      recipe(dem::table_recipe(sweep)),
+      hash(recipe_hash(recipe)),
+      run_key(recipe_hash(recipe + "cut code " + std::string(dem::cut_code_version()) + "\n")) {}
 
 bool TablePlan::table_is_current() const { return table_file_hash(sweep.output) == hash; }
 
@@ -43,12 +47,20 @@ TableOutcome make_table(const TablePlan& plan, const RunContext& ctx) {
   TableOutcome out;
   if (plan.table_is_current()) {
     inform(fmt::format("table: {} already holds recipe {}; reused, nothing recomputed", s.output.string(), plan.hash));
+    const SurrogateTable existing = SurrogateTable::read(s.output);
+    // A table is a product of its inputs and is reused by them; the code that made it is said
+    // (decision 20): a cache is keyed by the code, a shipped table is not remade by every edit.
+    if (existing.code_version != dem::cut_code_version())
+      inform(fmt::format("table: {} was made by DEM code {} (this build: {}); remake it (delete it, run again) "
+                         "where the code change affects cuts",
+                         s.output.string(), existing.code_version.empty() ? "of unrecorded version" : existing.code_version,
+                         dem::cut_code_version()), true);
     out.reused = true;
-    out.cases_failed = SurrogateTable::read(s.output).cases_failed();
+    out.cases_failed = existing.cases_failed();
     return out;
   }
-  const fs::path work = dem::table_work_dir(s, plan.hash);
-  const dem::RunStore store(work, plan.hash, s.plan.run_count());
+  const fs::path work = dem::table_work_dir(s, plan.run_key);
+  const dem::RunStore store(work, plan.run_key, s.plan.run_count());
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t finished_before = ctx.process == 0 ? store.finished_count() : 0;
   if (ctx.process == 0) {

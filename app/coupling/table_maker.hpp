@@ -18,6 +18,9 @@ namespace drillsim::app {
 struct TablePlan {
   dem::TableSweepSetup sweep;
   std::string recipe, hash;
+  // Key of the sweep's finished runs (their folder and manifest): the recipe's hash with the DEM's
+  // code version, so runs made by other code are never resumed from (docs/decisions.md, decision 20).
+  std::string run_key;
   explicit TablePlan(dem::TableSweepSetup s);
   /// True when `sweep.output` exists and holds this recipe.
   bool table_is_current() const;

@@ -48,12 +48,12 @@ void GenesisRecipe::validate() const {
 
 std::string GenesisRecipe::text() const {
   return fmt::format(
-      // v2: floaters grown (not removed); see genesis.hpp. Bump on any change of the algorithm.
-      "genesis v2\nwidth {:.17g}\nheight {:.17g}\nradius_min {:.17g}\nradius_ratio {:.17g}\ndistribution {}\n"
+      // The code version (derived from the sources) names the algorithm: no tag to bump by hand.
+      "genesis code {}\nwidth {:.17g}\nheight {:.17g}\nradius_min {:.17g}\nradius_ratio {:.17g}\ndistribution {}\n"
       "porosity {:.17g}\nisotropic_stress {:.17g}\nisotropic_tolerance {:.17g}\nbulk_density {:.17g}\n"
       "contact_modulus {:.17g}\nstiffness_ratio {:.17g}\nlocal_damping {:.17g}\ntimestep_safety {:.17g}\n"
       "min_contacts {}\nseed {}\n",
-      width, height, radius_min, radius_ratio, radius_distribution, porosity, isotropic_stress, isotropic_tolerance,
+      code_version, width, height, radius_min, radius_ratio, radius_distribution, porosity, isotropic_stress, isotropic_tolerance,
       bulk_density, contact_modulus, stiffness_ratio, local_damping, timestep_safety, min_contacts, seed);
 }
 

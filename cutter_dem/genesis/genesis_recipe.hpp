@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "cutter_dem/code_version.hpp"
 #include "cutter_dem/material/material.hpp"
 
 namespace drillsim::dem {
@@ -23,6 +24,9 @@ struct GenesisRecipe {
   double timestep_safety = 0.8;
   int min_contacts = 3;                 // fewer: a floater, grown in its cage until it has them
   std::uint64_t seed = 1;
+  // The code that makes the packing (code_version.hpp): part of the cache key, so a specimen made
+  // by other genesis or engine code is never reused. Derived from the sources at build time.
+  std::string code_version{specimen_code_version()};
 
   /// Stiffness of the grains during genesis (GenesisRecipe::of): the design's Carthage values.
   static constexpr double reference_contact_modulus = 83e9, reference_stiffness_ratio = 3.8;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/hash.hpp"
+#include "cutter_dem/code_version.hpp"
 
 namespace drillsim::dem {
 
@@ -12,6 +13,7 @@ SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, cons
   SurrogateTable table(plan.axes);
   table.recipe = recipe;
   table.recipe_hash = recipe_hash(recipe);
+  table.code_version = std::string(cut_code_version());
   const std::size_t R = static_cast<std::size_t>(plan.realisations);
   const std::vector<SweepRun> runs = enumerate_runs(plan);
   for (std::size_t p = 0; p < plan.point_count(); ++p) {

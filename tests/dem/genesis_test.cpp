@@ -2,6 +2,8 @@
 // cages, not removed), and a stored specimen is found again by its recipe.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -107,8 +109,31 @@ TEST(Genesis, SameRecipeGivesSameSpecimenAndCacheReusesIt) {
   EXPECT_EQ(a.radius, c.radius);
   r.porosity = 0.17;  // another recipe: another file
   EXPECT_NE(drillsim::recipe_hash(r.text()), file.stem().string());
-  // the recipe names the genesis algorithm, so a changed algorithm never reuses old specimens
-  EXPECT_NE(r.text().find("genesis v2"), std::string::npos);
+  // the recipe names the genesis code (a hash of its sources), so changed code never reuses old specimens
+  EXPECT_NE(r.text().find("genesis code " + std::string(specimen_code_version()) + "\n"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(SpecimenCache, ChangedCodeVersionMissesTheCache) {
+  // The same recipe made by other code (another code version) must not pick up the cached specimen.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("drillsim_code_version_cache_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  setenv("DRILLSIM_CACHE_DIR", dir.c_str(), 1);
+  GenesisRecipe r = small_recipe();
+  r.width = r.height = 0.02;
+  r.seed = 6;
+  bool reused = true;
+  fs::path made, again, other;
+  cached_specimen(r, &reused, &made);
+  EXPECT_FALSE(reused);
+  cached_specimen(r, &reused, &again);
+  EXPECT_TRUE(reused);
+  EXPECT_EQ(made, again);
+  r.code_version = std::string(specimen_code_version()) + "-changed";
+  cached_specimen(r, &reused, &other);
+  EXPECT_FALSE(reused) << "a specimen of other code was reused";
+  EXPECT_NE(other, made);
   fs::remove_all(dir);
 }
 
