@@ -3,10 +3,12 @@
 
 #include "app/commands.hpp"
 #include "app/mpi_session.hpp"
+#include "app/portable_math.hpp"
 #include "core/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace drillsim::app;
+  pin_portable_math(argv);  // before anything else: the process may be replaced
   const MpiSession mpi(&argc, &argv);
   CLI::App cli{"drillsim: a coupled full-bit drilling simulator for PDC bits\n"
                "(2D bonded-particle DEM of one cutter -> surrogate tables -> full-bit model -> drillstring ODE)"};

@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/mpi_session.hpp"
+#include "app/portable_math.hpp"
 #include "app/scene_registry.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
@@ -74,6 +75,7 @@ int run_command(const RunOptions& opt) {
   summary.set("scene", p.kind);
   summary.set("scene_file", fs::absolute(opt.scene).lexically_normal().string());
   summary.set("threads", ctx.threads);
+  summary.set("portable_math", portable_math_pinned());  // docs/reproducibility.md
   summary.set("processes", ctx.process_count);
   const auto t0 = std::chrono::steady_clock::now();
   try {
