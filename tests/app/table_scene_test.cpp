@@ -139,9 +139,12 @@ TEST(TableScene, TwoMpiProcessesGiveTheSameTableAsOne) {
 }
 
 TEST(TableScene, FailedCaseIsRecordedAndTheSweepGoesOn) {
-  // At 1.5 MN/m the cutter goes through the 20 mm specimen: that case fails, the other is made.
+  // At 5 MN/m the cutter goes through the 20 mm specimen (in 1.2 ms): that case fails, the other is
+  // made. Far from the threshold: at 1.5 MN/m the cut holds at 4.5 mm, at 2 MN/m it reaches the
+  // bottom after 4.5 ms of its 7.5 ms (seed 3 of today's genesis), so a force near those would
+  // depend on the specimen.
   const fs::path d = scratch("failed");
-  const auto r = run_drillsim("run " + kScene + sets(d, " --set grid.force=[0.2MN/m,1.5MN/m] --set grid.bhp=[0]"));
+  const auto r = run_drillsim("run " + kScene + sets(d, " --set grid.force=[0.2MN/m,5MN/m] --set grid.bhp=[0]"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const SurrogateTable t = SurrogateTable::read(d / "t.h5");
   EXPECT_EQ(t.cases_failed(), 1u);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "cut_test_util.hpp"
@@ -16,16 +17,43 @@ namespace drillsim::dem::cutting {
 
 namespace {
 
-const CutResult& cut_at(double force, double pressure) {
-  static std::map<std::pair<double, double>, CutResult> done;
-  auto it = done.find({force, pressure});
+const CutResult& cut_at(double force, double pressure, std::uint64_t seed = 1) {
+  static std::map<std::tuple<double, double, std::uint64_t>, CutResult> done;
+  auto it = done.find({force, pressure, seed});
   if (it == done.end()) {
     CutSetup s = test_cuts::small_cut(force);
     s.pressure = TimeProfile::constant(pressure);
+    s.material.seed = seed;
     s.snapshot_times = {0.0, 0.0025, 0.005, 0.0075, 0.01};
-    it = done.emplace(std::make_pair(force, pressure), run_cut(s)).first;
+    it = done.emplace(std::make_tuple(force, pressure, seed), run_cut(s)).first;
   }
   return it->second;
+}
+
+// The small cuts' figures scatter from specimen to specimen by more than the effects the tests
+// below look for (318 grains; at 0.4 MN/m dry, seed 1 of today's genesis is carried on a grain under
+// the cutter's flank for 2.5 ms: F_h/F_v = -tan 20°, depth 0.55 mm, against 2.3-3.1 mm for seeds
+// 2-4). So those tests assert on the mean over four specimens.
+constexpr std::uint64_t kSeeds = 4;
+
+struct SeedMean {
+  double depth = 0, final_depth = 0, horizontal = 0, horizontal_stderr = 0;  // stderr of the mean
+};
+SeedMean mean_over_seeds(double force, double pressure) {
+  SeedMean m;
+  double var = 0;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    const CutFigures& f = cut_at(force, pressure, seed).figures;
+    std::printf("%.2g N/m, %.3g MPa, seed %d: depth %.3g mm, F_h %.4g +- %.3g N/m\n", force, pressure / 1e6,
+                static_cast<int>(seed), 1e3 * f.mean_cut_depth_m, f.mean_horizontal_force_N_per_m,
+                f.mean_horizontal_force_stderr_N_per_m);
+    m.depth += f.mean_cut_depth_m / kSeeds;
+    m.final_depth += f.final_cut_depth_m / kSeeds;
+    m.horizontal += f.mean_horizontal_force_N_per_m / kSeeds;
+    var += f.mean_horizontal_force_stderr_N_per_m * f.mean_horizontal_force_stderr_N_per_m;
+  }
+  m.horizontal_stderr = std::sqrt(var) / kSeeds;  // of the mean of independent estimates
+  return m;
 }
 
 bool inside_convex(const std::array<Point, 4>& poly, double x, double y) {
@@ -55,20 +83,19 @@ double amplitude_at(const std::vector<double>& t, const std::vector<double>& y, 
 }  // namespace
 
 TEST(CutBehaviour, DepthFallsAsBottomholePressureRises) {
-  const CutResult& dry = cut_at(0.4e6, 0.0);
-  const CutResult& wet = cut_at(0.4e6, 30e6);
-  std::printf("0.4 MN/m: mean depth %.3g mm dry, %.3g mm at 30 MPa\n", 1e3 * dry.figures.mean_cut_depth_m,
-              1e3 * wet.figures.mean_cut_depth_m);
-  EXPECT_GT(dry.figures.mean_cut_depth_m, 1e-3);
-  EXPECT_LT(wet.figures.mean_cut_depth_m, 0.5 * dry.figures.mean_cut_depth_m)
-      << "BHP 0: " << dry.figures.mean_cut_depth_m << " m, 30 MPa: " << wet.figures.mean_cut_depth_m << " m";
-  EXPECT_LT(wet.figures.final_cut_depth_m, dry.figures.final_cut_depth_m);
+  const SeedMean dry = mean_over_seeds(0.4e6, 0.0);
+  const SeedMean wet = mean_over_seeds(0.4e6, 30e6);
+  std::printf("0.4 MN/m, mean of %d seeds: mean depth %.3g mm dry, %.3g mm at 30 MPa\n", static_cast<int>(kSeeds),
+              1e3 * dry.depth, 1e3 * wet.depth);
+  EXPECT_GT(dry.depth, 1e-3);
+  EXPECT_LT(wet.depth, 0.5 * dry.depth) << "BHP 0: " << dry.depth << " m, 30 MPa: " << wet.depth << " m";
+  EXPECT_LT(wet.final_depth, dry.final_depth);
 }
 
 TEST(CutBehaviour, MeanHorizontalForceIsPositiveOnceTheDepthIsEstablished) {
-  const CutResult& r = cut_at(0.4e6, 0.0);
-  EXPECT_GT(r.figures.mean_horizontal_force_N_per_m, 0.0);
-  EXPECT_GT(r.figures.mean_horizontal_force_N_per_m, 2.0 * r.figures.mean_horizontal_force_stderr_N_per_m);
+  const SeedMean r = mean_over_seeds(0.4e6, 0.0);
+  EXPECT_GT(r.horizontal, 0.0);
+  EXPECT_GT(r.horizontal, 2.0 * r.horizontal_stderr);
 }
 
 TEST(CutBehaviour, EnergyAccountCloses) {
