@@ -134,6 +134,8 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   const double reach = cutter_front_reach(s.cutter);
   const double tip_y = reference.at(tip_x) + 0.02 * r_min;
   const CutterHandle cutter = add_cutter(w, s.cutter, {tip_x, tip_y});
+  // A grain rolls on the cutter's face as on another grain (its shape): the material's μ_r.
+  for (std::size_t wall_index : cutter.walls) w.walls()[wall_index].model.rolling_friction = s.material.rolling_friction;
   RigidBody* body = &w.bodies()[cutter.body];
   w.prepare();
 

@@ -89,6 +89,8 @@ std::string cut_recipe(const CutSetup& s) {
                    m.bond_stiffness_ratio, m.bond_radius_multiplier, m.tensile_strength_mean, m.tensile_strength_sd,
                    m.shear_strength_mean, m.shear_strength_sd, m.bond_friction_angle, m.radius_min, m.radius_ratio,
                    m.radius_distribution, m.seed);
+  // Rolling resistance only when set: the recipe of a cut without it is the one from before the option.
+  if (m.rolling_friction > 0.0) t += fmt::format("rolling {:.17g}\n", m.rolling_friction);
   t += fmt::format("specimen {:.17g} {:.17g} iso {:.17g} release {}\n", s.specimen.length, s.specimen.depth,
                    s.specimen.isotropic_stress, s.specimen.release_steps);
   t += fmt::format("cutter rake {:.17g} angle {:.17g} h {:.17g} l {:.17g} E {:.17g} kr {:.17g} mu {:.17g} m {:.17g} blade {:.17g}\n",

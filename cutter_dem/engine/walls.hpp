@@ -25,6 +25,7 @@ struct ContactModel {
   double normal_gamma = 0.0;       // LAMMPS-style normal damping: c_n = m_eff γ_n, 1/s
   double normal_damping_ratio = 0.0;  // PFC-style dashpot, fraction of critical: c_n = 2β sqrt(m_eff k_n)
   double shear_damping_ratio = 0.0;   // c_s = 2β_s sqrt(m_eff k_s)
+  double rolling_friction = 0.0;      // μ_r of the rolling resistance (rolling_resistance.hpp); 0: disks roll freely
 };
 
 /// k_n of the contact between disks of radii ri and rj (m) under model m, N/m (the formula above).

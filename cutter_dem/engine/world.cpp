@@ -202,7 +202,7 @@ std::size_t World::memory_bytes() const {
   std::size_t n = 0;
   auto add = [&](const auto& v) { n += v.capacity() * sizeof(v[0]); };
   for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.theta, &p_.omega, &p_.fx, &p_.fy, &p_.torque, &p_.fext_x,
-                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &bshear_, &pfx_, &pfy_, &pfs_,
+                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &bshear_, &pfx_, &pfy_, &pti_, &ptj_,
                   &bfx_, &bfy_, &bti_, &btj_, &wc_shear_, &wc_fx_, &wc_fy_, &wc_torque_, &wc_kn_,
                   &wc_work_, &wc_slip_, &wc_dash_, &unit_slip_, &unit_dash_, &chunk_damp_, &chunk_grav_,
                   &chunk_ext_, &chunk_v2_})

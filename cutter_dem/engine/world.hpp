@@ -178,8 +178,8 @@ class World {
   // blocks follow, from cross_pair_start_ / cross_bond_start_ on.
   std::vector<std::size_t> block_start_{0, 0}, block_pair_start_{0, 0}, block_bond_start_{0, 0};
   std::size_t cross_pair_start_ = 0, cross_bond_start_ = 0;
-  // Cross-block pairs: force on i (x, y) and shear force (for torques), per cross pair.
-  std::vector<double> pfx_, pfy_, pfs_;
+  // Cross-block pairs: force on i (x, y) and the torques on i and j, per cross pair.
+  std::vector<double> pfx_, pfy_, pti_, ptj_;
   // Gather lists: for particle k, entries [gstart_[k], gstart_[k+1]) of gentry_, each
   // (index << 3 | kind) (GatherKind in world_forces.cpp): its cross-block pairs, then its
   // cross-block bonds, then its wall candidates, each group in ascending order.

@@ -12,6 +12,7 @@
 #include "cutter_dem/engine/chunking.hpp"
 #include "cutter_dem/engine/contact_law.hpp"
 #include "cutter_dem/engine/fast_sqrt.hpp"
+#include "cutter_dem/engine/rolling_resistance.hpp"
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -23,9 +24,20 @@ namespace {
 
 struct PairForce {
   double fx = 0, fy = 0;  // force on i (on j: the opposite), N/m
-  double shear = 0;       // shear force on i along t; torque on i is R_i·shear, on j R_j·shear
-  double slip = 0, dashpot = 0;
+  double ti = 0, tj = 0;  // torques on i and j: R_i·shear and R_j·shear (shear on i along t), ∓ rolling moment
+  double slip = 0, dashpot = 0;  // slip includes the rolling resistance's dissipation
 };
+
+/// Adds the rolling resistance (rolling_resistance.hpp) of a contact with normal force `normal`,
+/// rolling radius r_roll and inverse inertias inv_ii, inv_ij (a wall: inv_ij = 0) to the torques
+/// ti (on i) and tj (on j), and its dissipation to `slip`.
+inline void add_rolling(double omega_rel, double normal, double r_roll, double inv_ii, double inv_ij,
+                        const ContactModel& m, double dt, double& ti, double& tj, double& slip) {
+  const RollingResponse rr = rolling_resistance(omega_rel, normal, m.rolling_friction, r_roll, 1.0 / (inv_ii + inv_ij), dt);
+  ti += rr.moment;
+  tj -= rr.moment;
+  slip += rr.energy;
+}
 
 /// Coefficients of the contact between two disks of masses mi, mj (a wall: ri = rj, mj = inf).
 /// The branches test world-wide settings (perfectly predicted); they skip divisions and square
@@ -79,7 +91,12 @@ inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_
   const double vt = dvx * tx + dvy * ty - (P.omega[i] * ri + P.omega[j] * rj);
   const ContactResponse r = linear_contact(rs - d, vn, vt, shear, cached_coefficients(P, i, j, pc, m), dt);
   shear = r.shear_spring;
-  return {-r.normal * nx + r.shear * tx, -r.normal * ny + r.shear * ty, r.shear, r.slip_energy, r.dashpot_energy};
+  PairForce f{-r.normal * nx + r.shear * tx, -r.normal * ny + r.shear * ty, ri * r.shear, rj * r.shear,
+              r.slip_energy, r.dashpot_energy};
+  if (m.rolling_friction > 0.0)
+    add_rolling(P.omega[i] - P.omega[j], r.normal, ri * rj / rs, P.inv_inertia[i], P.inv_inertia[j], m, dt, f.ti, f.tj,
+                f.slip);
+  return f;
 }
 
 /// Quotients (a/d, b/d) in one packed division: the same correctly rounded results as two.
@@ -209,6 +226,7 @@ void World::forces_kernel(const Team& team) {
     const double vn = dvx * nx + dvy * ny;
     const double vt = dvx * tx + dvy * ty - (P.omega[i] * ri + P.omega[j] * rj);
     double normal = 0.0, shear = 0.0, moment = 0.0;  // on i: -normal n + shear t, torque ri shear + moment
+    double roll = 0.0;                                // the contact's rolling moment on i (on j: -roll)
     if (touching) {
       const ContactResponse r =
           linear_contact(rs - d, vn, vt, bshear_[b], cached_coefficients(P, i, j, bcoef_[b], m), dt);
@@ -216,6 +234,12 @@ void World::forces_kernel(const Team& team) {
       normal = r.normal;
       shear = r.shear;
       if constexpr (kTrack) { slip += r.slip_energy; dash += r.dashpot_energy; }
+      if (m.rolling_friction > 0.0) {
+        double unused = 0.0, e = 0.0;
+        add_rolling(P.omega[i] - P.omega[j], r.normal, ri * rj / rs, P.inv_inertia[i], P.inv_inertia[j], m, dt, roll,
+                    unused, e);
+        if constexpr (kTrack) slip += e;
+      }
     }
     int broke = 0;
     if (intact) {
@@ -238,6 +262,7 @@ void World::forces_kernel(const Team& team) {
     fy = -normal * ny + shear * ty;
     ti = ri * shear + moment;
     tj = rj * shear - moment;
+    if (roll != 0.0) { ti += roll; tj -= roll; }
     return broke;
   };
 
@@ -264,8 +289,8 @@ void World::forces_kernel(const Team& team) {
         ax = P.fx[i]; ay = P.fy[i]; at = P.torque[i];
       }
       const PairForce f = contact_force(P, i, j, pshear_[q], pcoef_[q], m, dt);
-      ax += f.fx; ay += f.fy; at += P.radius[i] * f.shear;
-      P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += P.radius[j] * f.shear;
+      ax += f.fx; ay += f.fy; at += f.ti;
+      P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += f.tj;
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
     }
     if (open) { P.fx[cur] = ax; P.fy[cur] = ay; P.torque[cur] = at; }
@@ -288,7 +313,7 @@ void World::forces_kernel(const Team& team) {
     const std::size_t end = cross_pair_start_ + std::min(ncross, (ch + 1) * kListChunk);
     for (std::size_t q = begin; q < end; ++q) {
       const std::size_t c = q - cross_pair_start_;
-      pfx_[c] = pfy_[c] = pfs_[c] = 0.0;
+      pfx_[c] = pfy_[c] = pti_[c] = ptj_[c] = 0.0;
     }
     std::uint32_t* touching = touch_list_.data() + begin;
     const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, begin, end, touching, m, dt, &slip);
@@ -296,7 +321,7 @@ void World::forces_kernel(const Team& team) {
       const std::uint32_t q = touching[t];
       const std::size_t c = q - cross_pair_start_;
       const PairForce f = contact_force(P, pi_[q], pj_[q], pshear_[q], pcoef_[q], m, dt);
-      pfx_[c] = f.fx; pfy_[c] = f.fy; pfs_[c] = f.shear;
+      pfx_[c] = f.fx; pfy_[c] = f.fy; pti_[c] = f.ti; ptj_[c] = f.tj;
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
     }
     unit_slip_[unit + ch] = slip; unit_dash_[unit + ch] = dash; unit_broken_[unit + ch] = 0;
@@ -346,9 +371,14 @@ void World::forces_kernel(const Team& team) {
       const double fx = -res.normal * nx + res.shear * tx, fy = -res.normal * ny + res.shear * ty;
       wc_touch_[c] = 1;
       wc_fx_[c] = fx; wc_fy_[c] = fy; wc_torque_[c] = r * res.shear;
+      double roll_slip = 0.0;
+      if (w.model.rolling_friction > 0.0) {  // the wall does not turn; I_r = I of the grain
+        double unused = 0.0;
+        add_rolling(P.omega[k], res.normal, r, P.inv_inertia[k], 0.0, w.model, dt, wc_torque_[c], unused, roll_slip);
+      }
       wc_kn_[c] = cc.kn;
       wc_work_[c] = (fx * w.vx + fy * w.vy) * dt;
-      wc_slip_[c] = res.slip_energy; wc_dash_[c] = res.dashpot_energy;
+      wc_slip_[c] = res.slip_energy + roll_slip; wc_dash_[c] = res.dashpot_energy;
     }
   });
 }

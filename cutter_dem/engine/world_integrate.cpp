@@ -39,12 +39,11 @@ void World::motion_kernel(const Team& team) {
       double fx = P.fx[k], fy = P.fy[k], t = P.torque[k];
       const std::uint32_t e0 = gstart_[k], e1 = gstart_[k + 1];
       if (e0 != e1) {  // cross-block pairs, cross-block bonds, walls: in that order, each ascending
-        const double r = P.radius[k];
         for (std::uint32_t e = e0; e < e1; ++e) {
           const std::uint32_t code = gentry_[e], q = code >> kGatherKindBits;
           switch (static_cast<GatherKind>(code & kGatherKindMask)) {
-            case GatherKind::PairI: fx += pfx_[q]; fy += pfy_[q]; t += r * pfs_[q]; break;
-            case GatherKind::PairJ: fx -= pfx_[q]; fy -= pfy_[q]; t += r * pfs_[q]; break;
+            case GatherKind::PairI: fx += pfx_[q]; fy += pfy_[q]; t += pti_[q]; break;
+            case GatherKind::PairJ: fx -= pfx_[q]; fy -= pfy_[q]; t += ptj_[q]; break;
             case GatherKind::BondI: fx += bfx_[q]; fy += bfy_[q]; t += bti_[q]; break;
             case GatherKind::BondJ: fx -= bfx_[q]; fy -= bfy_[q]; t += btj_[q]; break;
             case GatherKind::Wall:

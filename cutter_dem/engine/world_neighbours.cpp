@@ -337,7 +337,7 @@ void World::size_step_buffers() {
   const std::size_t nc = pi_.size() - cross_pair_start_, nbc = bi_.size() - cross_bond_start_;
   const std::size_t nwc = wc_p_.size();
   touch_list_.resize(pi_.size());
-  pfx_.resize(nc); pfy_.resize(nc); pfs_.resize(nc);
+  pfx_.resize(nc); pfy_.resize(nc); pti_.resize(nc); ptj_.resize(nc);
   bfx_.resize(nbc); bfy_.resize(nbc); bti_.resize(nbc); btj_.resize(nbc);
   for (auto* v : {&wc_fx_, &wc_fy_, &wc_torque_, &wc_kn_, &wc_work_, &wc_slip_, &wc_dash_}) v->assign(nwc, 0.0);
   wc_touch_.assign(nwc, 0);

@@ -12,6 +12,7 @@ ContactModel contact_model_of(const Material& m) {
   c.modulus = m.contact_modulus;
   c.stiffness_ratio = m.contact_stiffness_ratio;
   c.friction = m.friction;
+  c.rolling_friction = m.rolling_friction;
   return c;
 }
 

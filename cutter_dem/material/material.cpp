@@ -12,6 +12,7 @@ void Material::validate() const {
   need(contact_modulus > 0 && bond_modulus >= 0, "moduli must be positive");
   need(contact_stiffness_ratio > 0 && bond_stiffness_ratio > 0, "stiffness ratios must be > 0");
   need(friction >= 0, "friction must be >= 0");
+  need(rolling_friction >= 0 && rolling_friction <= 1, "rolling_friction must be in [0, 1]");
   need(bond_radius_multiplier > 0 && bond_radius_multiplier <= 1.0, "bond_radius_multiplier must be in (0, 1]");
   need(tensile_strength_mean > 0 && shear_strength_mean > 0, "bond strengths must be > 0");
   need(tensile_strength_sd >= 0 && shear_strength_sd >= 0, "strength standard deviations must be >= 0");

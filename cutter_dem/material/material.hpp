@@ -12,6 +12,10 @@ struct Material {
   double contact_modulus = 83e9;        // E_c, Pa (k_n = E_c·2 min R·t/(R_A+R_B))
   double contact_stiffness_ratio = 3.8; // k_n/k_s
   double friction = 0.5;                // μ between particles
+  // μ_r of the rolling resistance of unbonded contacts (engine/rolling_resistance.hpp), grains and
+  // cutter alike: broken rock is angular and does not roll like disks. 0: free rolling (as PFC's
+  // linear model; the value before 2026-12-17).
+  double rolling_friction = 0.0;
   double bond_modulus = 83e9;           // Ē_c, Pa
   double bond_stiffness_ratio = 3.8;    // k̄_n/k̄_s
   double bond_radius_multiplier = 1.0;  // λ̄

@@ -12,6 +12,7 @@ Material read_material(const Config& c) {
   m.contact_modulus = k.quantity("modulus", Quantity::Pressure, m.contact_modulus, Bounds::positive());
   m.contact_stiffness_ratio = k.number("stiffness_ratio", m.contact_stiffness_ratio, Bounds::positive());
   m.friction = k.number("friction", m.friction, Bounds::non_negative());
+  m.rolling_friction = k.number("rolling_friction", m.rolling_friction, Bounds::closed(0.0, 1.0));
   const Config b = c.child_or_empty("bond");
   m.bond_modulus = b.quantity("modulus", Quantity::Pressure, m.bond_modulus, Bounds::positive());
   m.bond_stiffness_ratio = b.number("stiffness_ratio", m.bond_stiffness_ratio, Bounds::positive());

@@ -59,11 +59,12 @@ std::string material_yaml(const Material& m) {
   return fmt::format(
       "# calibrated by drillsim `scene: calibrate` (moduli, strengths and stiffness ratios scaled)\n"
       "name: {}_calibrated\nbulk_density: {} kg/m3\ncontact:\n  modulus: {:.6g} GPa\n  stiffness_ratio: {:.6g}\n"
-      "  friction: {}\nbond:\n  modulus: {:.6g} GPa\n  stiffness_ratio: {:.6g}\n  radius_multiplier: {}\n"
+      "  friction: {}\n  rolling_friction: {}\nbond:\n  modulus: {:.6g} GPa\n  stiffness_ratio: {:.6g}\n  radius_multiplier: {}\n"
       "  tensile_strength_mean: {:.6g} MPa\n  tensile_strength_sd: {:.6g} MPa\n  shear_strength_mean: {:.6g} MPa\n"
       "  shear_strength_sd: {:.6g} MPa\n  friction_angle: {:.6g} deg\ngrains:\n  radius_min: {:.6g} mm\n"
       "  radius_ratio: {}\n  distribution: {}\nseed: {}\n",
-      m.name, m.bulk_density, m.contact_modulus / 1e9, m.contact_stiffness_ratio, m.friction, m.bond_modulus / 1e9,
+      m.name, m.bulk_density, m.contact_modulus / 1e9, m.contact_stiffness_ratio, m.friction, m.rolling_friction,
+      m.bond_modulus / 1e9,
       m.bond_stiffness_ratio, m.bond_radius_multiplier, m.tensile_strength_mean / 1e6, m.tensile_strength_sd / 1e6,
       m.shear_strength_mean / 1e6, m.shear_strength_sd / 1e6, m.bond_friction_angle * 180.0 / M_PI,
       m.radius_min * 1e3, m.radius_ratio, m.radius_distribution, m.seed);

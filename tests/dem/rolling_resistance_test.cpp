@@ -1,0 +1,80 @@
+// The rolling-resistance law (rolling_resistance.hpp) alone, and in the engine: a disk rolling on
+// a floor is stopped by it, and a touching pair turning as one rigid body feels none.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cutter_dem/engine/rolling_resistance.hpp"
+#include "cutter_dem/engine/world.hpp"
+
+using namespace drillsim::dem;
+
+TEST(RollingResistance, MomentOpposesTheRelativeRotationUpToItsCapAndDissipates) {
+  const double fn = 1000.0, mu_r = 0.2, rr = 1e-3, inertia = 1e-6, dt = 1e-6;
+  const RollingResponse fast = rolling_resistance(50.0, fn, mu_r, rr, inertia, dt);  // capped by μ_r R_r F_n
+  EXPECT_DOUBLE_EQ(fast.moment, -mu_r * rr * fn);
+  EXPECT_GT(fast.energy, 0.0);
+  EXPECT_DOUBLE_EQ(fast.energy, mu_r * rr * fn * 50.0 * dt);
+  const RollingResponse back = rolling_resistance(-50.0, fn, mu_r, rr, inertia, dt);
+  EXPECT_DOUBLE_EQ(back.moment, -fast.moment);
+  // slow: the moment that stops the relative rotation within the step, no more (no reversal)
+  const RollingResponse slow = rolling_resistance(1e-3, fn, mu_r, rr, inertia, dt);
+  EXPECT_DOUBLE_EQ(slow.moment, -inertia * 1e-3 / dt);
+  EXPECT_LE(std::fabs(slow.moment), mu_r * rr * fn);
+  EXPECT_EQ(rolling_resistance(0.0, fn, mu_r, rr, inertia, dt).moment, 0.0);
+  EXPECT_EQ(rolling_resistance(5.0, 0.0, mu_r, rr, inertia, dt).moment, 0.0);  // no load, no resistance
+}
+
+namespace {
+World disk_on_floor(double rolling_friction) {
+  WorldSettings s;
+  s.gravity_y = -9.81;
+  World w(s);
+  ContactModel m;
+  m.kn = 1e6;
+  m.friction = 0.5;
+  m.rolling_friction = rolling_friction;
+  m.normal_damping_ratio = 0.3;
+  w.set_contact_model(m);
+  w.add_particle(0.0, 1e-3 - 1e-7, 1e-3, 2600.0);
+  Wall floor;
+  floor.model = m;
+  floor.ax = -1.0; floor.bx = 1.0;
+  w.add_wall(floor);
+  w.particles().vx[0] = 0.5;
+  w.particles().omega[0] = -500.0;  // rolling without slip to the right: v = −ω R
+  return w;
+}
+}  // namespace
+
+TEST(RollingResistance, DiskRollingOnAFloorStopsWithItAndRollsOnWithout) {
+  World free_disk = disk_on_floor(0.0), resisted = disk_on_floor(0.3);
+  free_disk.run(3000);  // 0.19 s: the resisted disk is slowed, not yet stopped
+  resisted.run(3000);
+  std::printf("after %.3g s: free disk v = %.4g m/s, resisted v = %.4g m/s\n", free_disk.time(),
+              free_disk.particles().vx[0], resisted.particles().vx[0]);
+  EXPECT_NEAR(free_disk.particles().vx[0], 0.5, 1e-3);  // pure rolling loses nothing
+  // decelerated by about μ_r R_r F_n / (I + m R²) · R = μ_r g · (R_r/R) / 1.5 (R_r = R on a wall)
+  const double t = resisted.time(), expected = std::max(0.0, 0.5 - 0.3 * 9.81 / 1.5 * t);
+  EXPECT_GT(expected, 0.05);
+  EXPECT_NEAR(resisted.particles().vx[0], expected, 0.01);  // measured 0.1215 against 0.121
+  EXPECT_LT(resisted.particles().vx[0], 0.5 - 0.1);
+}
+
+TEST(RollingResistance, PairTurningAsOneRigidBodyFeelsNoRollingMoment) {
+  // Two touching disks spinning at the same rate about their own centres and orbiting nothing:
+  // ω_i = ω_j, no relative rotation: the law gives zero whatever μ_r.
+  WorldSettings s;
+  World w(s);
+  ContactModel m;
+  m.kn = 1e6;
+  m.friction = 0.0;
+  m.rolling_friction = 0.5;
+  w.set_contact_model(m);
+  w.add_particle(0.0, 0.0, 1e-3, 2600.0);
+  w.add_particle(2e-3 - 1e-7, 0.0, 1e-3, 2600.0);
+  w.particles().omega[0] = w.particles().omega[1] = 40.0;
+  w.run(100);
+  EXPECT_DOUBLE_EQ(w.particles().omega[w.index_of(0)], 40.0);
+  EXPECT_DOUBLE_EQ(w.particles().omega[w.index_of(1)], 40.0);
+}
