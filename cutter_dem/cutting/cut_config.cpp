@@ -69,6 +69,7 @@ CutSetup read_cut_setup(const Config& root) {
   s.confining_stress = ld.quantity("confining_stress", Quantity::Pressure, 0.0, Bounds::non_negative());
   s.cleaning_fraction = ld.number("cleaning_fraction", 0.0, Bounds::fraction());
   s.junk_slot = ld.boolean("junk_slot", s.junk_slot);
+  s.frame = frame_kind(ld.string("frame", frame_name(s.frame), {"moving_cutter", "moving_rock"}));
 
   const Config nu = root.child_or_empty("numerics");
   s.local_damping = nu.number("local_damping", s.local_damping, Bounds{0.0, 1.0, false, true});

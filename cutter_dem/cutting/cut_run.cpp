@@ -14,6 +14,7 @@
 #include "core/random.hpp"
 #include "core/steady_state.hpp"
 #include "cutter_dem/cutting/cut_figures.hpp"
+#include "cutter_dem/cutting/cut_frame.hpp"
 #include "cutter_dem/cutting/reference_surface.hpp"
 #include "cutter_dem/engine/local_damping.hpp"
 #include "cutter_dem/genesis/genesis.hpp"
@@ -91,6 +92,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
 
   // Walls: left, right, bottom (fixed, smooth), tall enough to keep the debris in.
   const double wall_top = D + 2.0 * outline_height(s.cutter) + 0.02;
+  CutFrame frame{s.frame, {w.walls().size(), w.walls().size() + 1, w.walls().size() + 2}, 0.0};
   Wall wall;
   wall.model.modulus = s.wall_modulus;
   wall.model.stiffness_ratio = s.material.contact_stiffness_ratio;
@@ -112,7 +114,10 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     w.add_wall(lw);
   }
   const double margin = 0.05;
-  w.settings().domain_min_x = -margin;
+  // A moving rock travels left by up to the run's length of cut: the domain reaches that far.
+  const double travel =
+      frame.rock_moves() ? max_rock_travel(s.stop.duration, s.speed.upper_bound(), s.stop.cut_length, L) : 0.0;
+  w.settings().domain_min_x = -margin - travel;
   w.settings().domain_max_x = L + margin;
   w.settings().domain_min_y = -margin;
   w.settings().domain_max_y = wall_top + margin;
@@ -127,7 +132,8 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   res.reference_x0_m = reference.x0();
   res.reference_spacing_m = reference.spacing();
   res.reference_y_m = reference.heights();
-  auto depth_of = [&](Point tip) { return reference.at(tip.x) - tip.y; };
+  // The reference is fixed to the rock: C = reference(x_tip − rock_shift) − y_tip.
+  auto depth_of = [&](Point tip) { return reference.at(frame.in_rock(tip.x)) - tip.y; };
 
   // The cutter is lowered onto the grains near the left end (a small gap left).
   const double tip_x = s.start_offset;
@@ -140,7 +146,6 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   const EnergyAccount e0 = w.energy();
   const std::size_t cracks0 = w.broken_bonds().size();
   const bool pressurised = s.pressure.upper_bound() > 0.0;
-  const FluidBox fluid{0.0, L, 0.0, wall_top};
   double pc_x = 0.0, pc_y = 0.0;  // pressure force on the cutter, N/m
   auto update_pressure = [&](double p) {
     if (!pressurised) return;
@@ -156,6 +161,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
       loose[static_cast<std::size_t>(w.index_of(b.a))] = 0;
       loose[static_cast<std::size_t>(w.index_of(b.b))] = 0;
     }
+    const FluidBox fluid{frame.rock_shift, L + frame.rock_shift, 0.0, wall_top};  // the walls, with the rock
     const PressureForces pf =
         compute_pressure_forces(w.particles(), fluid, p, r_min, s.pressure_method, &surf, &loose);
     Particles& P = w.particles();
@@ -183,7 +189,11 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     }
     body->applied_fx = pc_x;
     body->applied_fy = fy;
-    set_cutter_horizontal_velocity(w, cutter, vx);
+    set_cutter_horizontal_velocity(w, cutter, frame.cutter_vx(vx));
+    drive_rock_walls(w, frame, vx);
+    // The horizontal work is booked at the relative speed vx, F_h · V: in moving_rock the cutter
+    // itself does none (the rock's walls do, in the energy account's wall_work), and ME and mse
+    // stay the cut's work in either frame.
     const double vwx = vx, vwy = body->vy;
     particle_steps += static_cast<double>(w.particles().size());
     w.step();
@@ -205,11 +215,11 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
           "surface of a {:.3g} m deep specimen. The force ({:.3g} N/m) is too large for this rock, or the specimen too "
           "shallow (specimen.depth)",
           t, depth_of(tip), D, s.force(std::max(0.0, t))));
-    if (tip.x + reach > L - 2.0 * r_max)
+    if (frame.in_rock(tip.x) + reach > L - 2.0 * r_max)
       throw SimulationError(fmt::format(
           "the cutter reached the end of the specimen at t = {:.4g} s after cutting {:.3g} m; shorten the run "
           "(stop.duration, stop.cut_length), or lengthen the specimen (specimen.length)",
-          t, tip.x - tip_x));
+          t, frame.in_rock(tip.x) - tip_x));
   };
 
   res.snapshots.reserve(s.snapshot_times.size());
@@ -218,7 +228,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   std::size_t next_snap = 0;
   CutSeries& S = res.series;
   double depth_integral = 0.0, fh_acc = 0.0, fv_acc = 0.0, acc_time = 0.0, next_sample = 0.0;
-  double t = 0.0, distance = 0.0, t0 = 0.0, prev_depth = 0.0;
+  double t = 0.0, distance = 0.0, t0 = 0.0, prev_depth = 0.0, frame_kick = 0.0;
   std::string stop = "duration";
   std::unordered_set<ParticleId> cleaning_decided;
   Random clean_rng(Random::derive(s.material.seed, 0xc1ea));
@@ -226,7 +236,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     const Point tip = cutter_tip(w, cutter);
     const double depth = depth_of(tip);
     S.time_s.push_back(tt);
-    S.tip_x_m.push_back(tip.x);
+    S.tip_x_m.push_back(frame.in_rock(tip.x));  // in the rock's coordinates
     S.tip_y_m.push_back(tip.y);
     S.depth_m.push_back(depth);
     S.running_mean_depth_m.push_back(tt > 0 ? depth_integral / tt : depth);
@@ -249,7 +259,8 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     S.bonds_left.push_back(static_cast<double>(w.bond_count()));
     S.particles_removed.push_back(static_cast<double>(w.removed_count()));
     const EnergyAccount e = w.energy();
-    const double input = (e.wall_work - e0.wall_work) + (e.external_work - e0.external_work);
+    double input = (e.wall_work - e0.wall_work) + (e.external_work - e0.external_work);
+    if (frame.rock_moves()) input += frame_kick;  // the rock set in motion at t = 0 (start_frame)
     const double dk = e.kinetic - e0.kinetic, ds = (e.contact_strain + e.bond_strain) - (e0.contact_strain + e0.bond_strain);
     const Dissipation d{e.friction - e0.friction, (e.local_damping - e0.local_damping) + (e.dashpots - e0.dashpots),
                         e.broken_bonds - e0.broken_bonds, e.removed - e0.removed};
@@ -288,6 +299,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     }
 
     // Cut.
+    frame_kick = start_frame(w, frame, s.speed(0.0));
     t0 = w.time();
     res.cut_start_world_time_s = t0;
     prev_depth = depth_of(cutter_tip(w, cutter));
@@ -309,6 +321,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
       const double dt = w.timestep();
       t = w.time() - t0;
       distance += v * dt;
+      frame.advance(v, dt);
       const double depth = depth_of(cutter_tip(w, cutter));
       depth_integral += 0.5 * (depth + prev_depth) * dt;
       prev_depth = depth;

@@ -55,6 +55,9 @@ void CutSetup::validate() const {
     fail(fmt::format("vertical_damping {:g} N s/m2 is too large for the cutter's mass {:g} kg/m at a timestep of about "
                      "{:.3g} s (c dt / m must stay below 0.5)", vertical_damping, cutter.mass, dt));
   if (confining_stress < 0) fail("confining_stress must be >= 0");
+  if (frame == CutFrameKind::MovingRock && confining_stress > 0)
+    fail("frame moving_rock: the servo side walls (confining_stress > 0) cannot also carry the rock; use "
+         "frame moving_cutter");
   if (!(cleaning_fraction >= 0 && cleaning_fraction <= 1)) fail("cleaning_fraction must be in [0, 1]");
   if (!(local_damping >= 0 && local_damping < 1)) fail("local_damping must be in [0, 1)");
   if (!(timestep_safety > 0 && timestep_safety <= 1)) fail("timestep_safety must be in (0, 1]");
@@ -94,9 +97,13 @@ std::string cut_recipe(const CutSetup& s) {
   t += fmt::format("cutter rake {:.17g} angle {:.17g} h {:.17g} l {:.17g} E {:.17g} kr {:.17g} mu {:.17g} m {:.17g} blade {:.17g}\n",
                    c.back_rake, c.cutter_angle, c.height, c.length, c.contact_modulus, c.stiffness_ratio, c.friction,
                    c.mass, c.blade_height);
-  t += fmt::format("start {:.17g} ramp {:.17g} settle {:.17g} sdamp {:.17g} confine {:.17g} clean {:.17g} vdamp {:.17g}{}\n",
+  // The frame only when it is not the default: the default recipe's text, and so the hash of every
+  // table made before the option (tests/dem/table_recipe_hash_test.cpp checks a shipped one), stay
+  // as they were.
+  t += fmt::format("start {:.17g} ramp {:.17g} settle {:.17g} sdamp {:.17g} confine {:.17g} clean {:.17g} vdamp {:.17g}{}{}\n",
                    s.start_offset, s.ramp_time, s.settle_time, s.settle_damping, s.confining_stress, s.cleaning_fraction,
-                   s.vertical_damping, s.junk_slot ? " junk 1" : "");  // off: the recipe as before the option
+                   s.vertical_damping, s.junk_slot ? " junk 1" : "",  // off: the recipe as before the option
+                   s.frame == CutFrameKind::MovingRock ? " frame moving_rock" : "");
   t += fmt::format("numerics alpha {:.17g} safety {:.17g} wallE {:.17g} p {:.17g} {:.17g} {:.17g} every {} out {:.17g}\n",
                    s.local_damping, s.timestep_safety, s.wall_modulus, s.pressure_method.dilation,
                    s.pressure_method.grid, s.pressure_method.max_arc, s.pressure_update_steps, s.output_interval);

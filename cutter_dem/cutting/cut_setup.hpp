@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/time_profile.hpp"
+#include "cutter_dem/cutting/cut_frame.hpp"
 #include "cutter_dem/cutting/cutter_geometry.hpp"
 #include "cutter_dem/cutting/surface_pressure.hpp"
 #include "cutter_dem/material/material.hpp"
@@ -55,6 +56,9 @@ struct CutSetup {
   // height) are removed, as the mud flushes the chips that slide up a PDC cutter's face into the
   // junk slot (in 2D they cannot leave sideways and pile up against the blade). docs/cutting.md.
   bool junk_slot = false;
+  // The frame of the run (cut_frame.hpp): the cutter moves at V (default), or the rock at −V with
+  // the cutter held horizontally (the Galilean test; docs/cutting.md).
+  CutFrameKind frame = CutFrameKind::MovingCutter;
   // Fidelity and numerics.
   double local_damping = 0.7;      // α of the particles' local damping (PFC default)
   double timestep_safety = 0.8;    // Δt = safety · critical

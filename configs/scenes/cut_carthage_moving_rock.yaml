@@ -1,0 +1,20 @@
+# The reference cut seen from the cutter (the Galilean test, docs/cutting.md): cut_carthage.yaml with
+# the cutter held horizontally and the rock moving at -2 m/s under it (loading.frame: moving_rock).
+#   drillsim run configs/scenes/cut_carthage_moving_rock.yaml --out out/cut_moving_rock
+scene: cut
+fidelity: default            # coarse | default | fine (R_min, specimen, duration, timestep safety)
+material: ../materials/carthage_limestone.yaml
+specimen:
+  length: 300 mm
+  depth: 50 mm
+  radius_min: 1 mm
+cutter: ../cutters/pdc_13mm_20deg.yaml
+loading:
+  force: 1 MN/m
+  speed: 2 m/s
+  pressure: 0 MPa
+  frame: moving_rock         # moving_cutter (default) | moving_rock
+stop:
+  duration: 0.125 s
+output:
+  snapshot_times: [0 s, 0.03 s, 0.0625 s, 0.125 s]
