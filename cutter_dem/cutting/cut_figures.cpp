@@ -29,6 +29,7 @@ CutFigures compute_cut_figures(const CutSeries& s, double distance) {
     f.mean_horizontal_force_N_per_m = h.mean;
     f.mean_horizontal_force_stderr_N_per_m = h.stderr_;
     f.mean_vertical_force_N_per_m = mean_of(fv, d.start_index, fv.size());
+    f.mean_vertical_force_stderr_N_per_m = batch_means(fv, d.start_index).stderr_;
   }
   f.mean_speed_m_per_s = f.duration_s > 0 ? distance / f.duration_s : 0.0;
   f.material_removal_rate_m2_per_s = f.final_cut_depth_m * f.mean_speed_m_per_s;

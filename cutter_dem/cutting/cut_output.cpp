@@ -130,6 +130,7 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("mean_horizontal_force_N_per_m", f.mean_horizontal_force_N_per_m);
   sm.set("mean_horizontal_force_stderr_N_per_m", f.mean_horizontal_force_stderr_N_per_m);
   sm.set("mean_vertical_force_N_per_m", f.mean_vertical_force_N_per_m);
+  sm.set("mean_vertical_force_stderr_N_per_m", f.mean_vertical_force_stderr_N_per_m);
   sm.set("mse_Pa", f.mse_Pa);
   sm.set("material_removal_rate_m2_per_s", f.material_removal_rate_m2_per_s);
   sm.set("initial_penetration_rate_m_per_s", f.initial_penetration_rate_m_per_s);
@@ -144,6 +145,13 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("energy_input_J_per_m", r.energy_total_input_J_per_m);
   sm.set("energy_residual_J_per_m", r.energy_total_residual_J_per_m);
   sm.set("energy_residual_fraction", f.energy_residual_fraction);
+  // Where the input went by the end of the run (as bench/cutting/grain_size_study.py reads results.h5).
+  if (const CutSeries& S = r.series; S.size() > 0 && S.energy_input_J_per_m.back() != 0) {
+    const double in = S.energy_input_J_per_m.back();
+    sm.set("energy_damping_share", S.energy_damping_J_per_m.back() / in);
+    sm.set("energy_friction_share", S.energy_friction_J_per_m.back() / in);
+    sm.set("energy_bonds_share", S.energy_bonds_J_per_m.back() / in);
+  }
   sm.set("cut_length_m", f.cut_length_m);
   sm.set("cut_duration_s", f.duration_s);
   sm.set("stop_reason", r.stop_reason);
@@ -156,6 +164,7 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("specimen_depth_m", s.specimen.depth);
   sm.set("specimen_hash", r.specimen_hash);
   sm.set("specimen_reused", r.specimen_reused);
+  sm.set("frame", std::string(frame_name(s.frame)));  // moving_cutter, or moving_rock (cut_frame.hpp)
   sm.set("local_damping", s.local_damping);
   sm.set("particle_friction", s.material.friction);
   sm.set("cutter_friction", s.cutter.friction);

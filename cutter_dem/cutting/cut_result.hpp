@@ -43,7 +43,7 @@ struct CutFigures {
   double final_cut_depth_m = 0;                 // C̄ at the end
   double mean_cut_depth_m = 0, mean_cut_depth_stderr_m = 0;  // steady window
   double mean_horizontal_force_N_per_m = 0, mean_horizontal_force_stderr_N_per_m = 0;
-  double mean_vertical_force_N_per_m = 0;
+  double mean_vertical_force_N_per_m = 0, mean_vertical_force_stderr_N_per_m = 0;
   double steady_state_start_s = 0;
   std::size_t steady_batches = 0;
   double mse_Pa = 0;                            // (ME_h + ME_v) / (C̄ · distance cut)
