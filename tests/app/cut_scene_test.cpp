@@ -1,6 +1,6 @@
 // The cut scene refuses bad scenes before any work starts, naming the key: a negative force, a
 // force frequency whose period spans only a few timesteps, a profile file that is missing or
-// malformed. The shipped cut scenes validate.
+// malformed, an unknown frame. The shipped cut scenes validate.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,9 +55,17 @@ TEST(CutScene, MalformedProfileFileIsRefusedNamingTheLine) {
   EXPECT_NE(r.output.find("3"), std::string::npos) << r.output;  // the bad line
 }
 
+TEST(CutScene, UnknownFrameIsRefusedNamingTheKey) {
+  const auto r = drillsim::testing::run_drillsim(
+      "validate " + scene_with_force("frame", "1 MN/m\n  frame: moving_bit").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("loading.frame"), std::string::npos) << r.output;
+}
+
 TEST(CutScene, ShippedCutScenesValidate) {
   const std::string src = DRILLSIM_SOURCE_DIR;
-  for (const char* s : {"cut_carthage", "cut_carthage_bhp20", "cut_carthage_vard300", "cut_profile_csv"}) {
+  for (const char* s : {"cut_carthage", "cut_carthage_bhp20", "cut_carthage_vard300", "cut_profile_csv",
+                        "cut_carthage_moving_rock"}) {
     const auto r = drillsim::testing::run_drillsim("validate " + src + "/configs/scenes/" + s + ".yaml");
     EXPECT_EQ(r.exit_code, 0) << s << ": " << r.output;
   }
