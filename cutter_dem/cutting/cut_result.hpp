@@ -69,7 +69,7 @@ struct CutResult {
   // The depth's reference surface (reference_surface.hpp): heights every spacing from x0, m.
   double reference_x0_m = 0, reference_spacing_m = 0;
   std::vector<double> reference_y_m;
-  double box_x0 = 0, box_x1 = 0, box_y0 = 0;    // walls
+  double box_x0 = 0, box_x1 = 0, box_y0 = 0;    // walls (with frame moving_rock: at t = 0, then moving)
   double timestep_s = 0, critical_timestep_s = 0;
   long steps = 0;                               // settle + cut
   double loop_seconds = 0, particle_steps_per_second = 0;

@@ -52,6 +52,15 @@ CutSnapshot snapshot_of(World& w, const CutterHandle& cutter, const CutterGeomet
   return s;
 }
 
+/// The snapshot in the rock's coordinates and velocities (frame moving_rock: x − rock_shift,
+/// v_x − rock_vx), so that it reads like one of the moving cutter; unchanged when the cutter moves.
+void to_rock_frame(CutSnapshot& s, const CutFrame& f, double v) {
+  if (!f.rock_moves()) return;
+  for (double& x : s.x) x = f.in_rock(x);
+  for (double& vx : s.vx) vx -= f.rock_vx(v);
+  for (Point& p : s.cutter) p.x = f.in_rock(p.x);
+}
+
 struct Dissipation {
   double friction, damping, bonds, removed;
 };
@@ -229,6 +238,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   CutSeries& S = res.series;
   double depth_integral = 0.0, fh_acc = 0.0, fv_acc = 0.0, acc_time = 0.0, next_sample = 0.0;
   double t = 0.0, distance = 0.0, t0 = 0.0, prev_depth = 0.0, frame_kick = 0.0;
+  std::vector<double> crack_shift;  // moving rock: the rock's shift when each crack (from cracks0 on) formed, m
   std::string stop = "duration";
   std::unordered_set<ParticleId> cleaning_decided;
   Random clean_rng(Random::derive(s.material.seed, 0xc1ea));
@@ -281,6 +291,8 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     res.timestep_s = w.timestep();
     res.critical_timestep_s = w.critical_timestep();
     res.cracks.assign(w.broken_bonds().begin() + static_cast<long>(cracks0), w.broken_bonds().end());
+    if (frame.rock_moves())  // where each crack formed, in the rock's coordinates
+      for (std::size_t k = 0; k < res.cracks.size() && k < crack_shift.size(); ++k) res.cracks[k].x -= crack_shift[k];
     res.stop_reason = why;
     if (!S.time_s.empty()) {
       res.figures = compute_cut_figures(S, distance);
@@ -300,6 +312,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
 
     // Cut.
     frame_kick = start_frame(w, frame, s.speed(0.0));
+    crack_shift.resize(w.broken_bonds().size() - cracks0, 0.0);  // the settle's cracks: the rock had not moved
     t0 = w.time();
     res.cut_start_world_time_s = t0;
     prev_depth = depth_of(cutter_tip(w, cutter));
@@ -312,6 +325,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     for (;;) {
       if (next_snap < snap_times.size() && t >= snap_times[next_snap] - 1e-12) {
         res.snapshots.push_back(snapshot_of(w, cutter, s.cutter, t));
+        to_rock_frame(res.snapshots.back(), frame, s.speed(t));
         ++next_snap;
       }
       if (s.stop.duration > 0 && t >= s.stop.duration - 1e-12) { stop = "duration"; break; }
@@ -322,6 +336,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
       t = w.time() - t0;
       distance += v * dt;
       frame.advance(v, dt);
+      if (frame.rock_moves()) crack_shift.resize(w.broken_bonds().size() - cracks0, frame.rock_shift);
       const double depth = depth_of(cutter_tip(w, cutter));
       depth_integral += 0.5 * (depth + prev_depth) * dt;
       prev_depth = depth;

@@ -73,6 +73,23 @@ TEST(CutFrame, MovingRockAndMovingCutterAgreeWithoutLocalDamping) {
   EXPECT_NEAR(fb.cut_length_m, fa.cut_length_m, 2.0 * 2.0 * std::max(a.timestep_s, b.timestep_s));
   EXPECT_NEAR(b.series.tip_x_m.back() - b.series.tip_x_m.front(), fb.cut_length_m, 1e-9);
   EXPECT_NEAR(a.series.tip_x_m.back() - a.series.tip_x_m.front(), fa.cut_length_m, 1e-9);
+  // The cracks are given in the rock's coordinates in both frames: they form about as far ahead of
+  // the tip (at start_offset + V t there) in either (uncorrected, the moving rock's would lie 2 V t̄ ≈
+  // 10-20 mm further back).
+  double ahead[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const CutResult& r = k ? b : a;
+    int n = 0;
+    for (const BrokenBond& c : r.cracks) {
+      const double t = c.time - r.cut_start_world_time_s;
+      if (t > 0) { ahead[k] += c.x - (cutter_moves.start_offset + 2.0 * t); ++n; }
+    }
+    ASSERT_GT(n, 10);
+    ahead[k] /= n;
+  }
+  std::printf("cracks ahead of the tip on average: %.2f mm (moving cutter), %.2f mm (moving rock)\n", 1e3 * ahead[0],
+              1e3 * ahead[1]);
+  EXPECT_NEAR(ahead[1], ahead[0], 0.005);
   // The energy account closes as well with the rock moving (its start-up kinetic energy booked as
   // input) as with the cutter moving (3-5 % in both frames at α = 0, measured).
   EXPECT_LT(fb.energy_residual_fraction, fa.energy_residual_fraction + 0.02);
