@@ -157,12 +157,12 @@ TEST(CutFrame, MovingRockTravelBoundIsTheShorterLimit) {
 }
 
 // A measurement, not a check (docs/cutting.md, "The Galilean test"): both frames at the default
-// local damping α = 0.7, seeds 1-3. Run by hand:
+// local damping α = 0.7, seeds 1-6 at 0.8 MN/m and 1-3 at 0.15 MN/m. Run by hand:
 //   DRILLSIM_CACHE_DIR=... ./build/tests/test_dem --gtest_also_run_disabled_tests \
 //     --gtest_filter=CutFrame.DISABLED_MeasureBothFramesAtDefaultDamping
 TEST(CutFrame, DISABLED_MeasureBothFramesAtDefaultDamping) {
   for (const double force : {0.15e6, 0.8e6}) {
-    for (int seed = 1; seed <= 3; ++seed) {
+    for (int seed = 1; seed <= (force > 0.5e6 ? 6 : 3); ++seed) {
       CutSetup s = test_cuts::small_cut(force, 0.01);
       s.material.seed = static_cast<std::uint64_t>(seed);
       CutSetup r = s;
