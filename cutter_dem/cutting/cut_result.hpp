@@ -43,7 +43,7 @@ struct CutFigures {
   double final_cut_depth_m = 0;                 // C̄ at the end
   double mean_cut_depth_m = 0, mean_cut_depth_stderr_m = 0;  // steady window
   double mean_horizontal_force_N_per_m = 0, mean_horizontal_force_stderr_N_per_m = 0;
-  double mean_vertical_force_N_per_m = 0;
+  double mean_vertical_force_N_per_m = 0, mean_vertical_force_stderr_N_per_m = 0;
   double steady_state_start_s = 0;
   std::size_t steady_batches = 0;
   double mse_Pa = 0;                            // (ME_h + ME_v) / (C̄ · distance cut)
@@ -69,7 +69,7 @@ struct CutResult {
   // The depth's reference surface (reference_surface.hpp): heights every spacing from x0, m.
   double reference_x0_m = 0, reference_spacing_m = 0;
   std::vector<double> reference_y_m;
-  double box_x0 = 0, box_x1 = 0, box_y0 = 0;    // walls
+  double box_x0 = 0, box_x1 = 0, box_y0 = 0;    // walls (with frame moving_rock: at t = 0, then moving)
   double timestep_s = 0, critical_timestep_s = 0;
   long steps = 0;                               // settle + cut
   double loop_seconds = 0, particle_steps_per_second = 0;
