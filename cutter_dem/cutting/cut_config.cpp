@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/time_profile_config.hpp"
+#include "cutter_dem/material/dem_numerics_config.hpp"
 #include "cutter_dem/material/material_config.hpp"
 
 namespace drillsim::dem::cutting {
@@ -72,8 +73,9 @@ CutSetup read_cut_setup(const Config& root) {
   s.frame = frame_kind(ld.string("frame", frame_name(s.frame), {"moving_cutter", "moving_rock"}));
 
   const Config nu = root.child_or_empty("numerics");
-  s.local_damping = nu.number("local_damping", s.local_damping, Bounds{0.0, 1.0, false, true});
-  s.timestep_safety = nu.number("timestep_safety", pre.safety, Bounds{0.0, 1.0, true, false});
+  DemNumerics numerics_defaults = s.numerics;
+  numerics_defaults.timestep_safety = pre.safety;  // the preset's; an explicit key wins
+  s.numerics = read_dem_numerics(nu, numerics_defaults);
   s.wall_modulus = nu.quantity("wall_modulus", Quantity::Pressure, s.material.contact_modulus, Bounds::positive());
   s.output_interval = nu.quantity("output_interval", Quantity::Time, pre.output_interval, Bounds::positive());
   s.threads = static_cast<int>(nu.integer("threads", 1, Bounds::at_least(1)));

@@ -92,10 +92,14 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   const double r_min = s.material.radius_min, r_max = r_min * s.material.radius_ratio;
 
   WorldSettings ws;
-  ws.local_damping = s.local_damping;
-  ws.timestep_safety = s.timestep_safety;
+  s.numerics.apply(ws);
   ws.track_energy = true;
   World w = make_bonded_world(specimen, s.material, ws);
+  {  // dashpots (damping: dashpots) on every contact: grains here, walls and cutter below
+    ContactModel grains = w.contact_model();
+    s.numerics.apply(grains);
+    w.set_contact_model(grains);
+  }
   res.particles = w.particles().size();
   res.bonds_initial = w.bond_count();
 
@@ -106,6 +110,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   wall.model.modulus = s.wall_modulus;
   wall.model.stiffness_ratio = s.material.contact_stiffness_ratio;
   wall.model.friction = 0.0;
+  s.numerics.apply(wall.model);
   wall.ax = -r_max; wall.ay = 0.0; wall.bx = L + r_max; wall.by = 0.0;
   w.add_wall(wall);
   const bool servo = s.confining_stress > 0.0;
@@ -150,7 +155,10 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   const double tip_y = reference.at(tip_x) + 0.02 * r_min;
   const CutterHandle cutter = add_cutter(w, s.cutter, {tip_x, tip_y});
   // A grain rolls on the cutter's face as on another grain (its shape): the material's μ_r.
-  for (std::size_t wall_index : cutter.walls) w.walls()[wall_index].model.rolling_friction = s.material.rolling_friction;
+  for (std::size_t wall_index : cutter.walls) {
+    w.walls()[wall_index].model.rolling_friction = s.material.rolling_friction;
+    s.numerics.apply(w.walls()[wall_index].model);
+  }
   RigidBody* body = &w.bodies()[cutter.body];
   w.prepare();
 

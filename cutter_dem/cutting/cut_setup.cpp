@@ -20,7 +20,7 @@ double estimated_timestep(const CutSetup& s) {
   const double rho_p = m.bulk_density / (1.0 - 0.16);
   const double mass = rho_p * kPi * m.radius_min * m.radius_min;
   const double k = 3.0 * (m.contact_modulus + m.bond_modulus) * (1.0 + 1.0 / m.contact_stiffness_ratio);
-  return s.timestep_safety * std::sqrt(mass / k);
+  return s.numerics.timestep_safety * std::sqrt(mass / k);
 }
 
 void CutSetup::validate() const {
@@ -59,8 +59,7 @@ void CutSetup::validate() const {
     fail("frame moving_rock: the servo side walls (confining_stress > 0) cannot also carry the rock; use "
          "frame moving_cutter");
   if (!(cleaning_fraction >= 0 && cleaning_fraction <= 1)) fail("cleaning_fraction must be in [0, 1]");
-  if (!(local_damping >= 0 && local_damping < 1)) fail("local_damping must be in [0, 1)");
-  if (!(timestep_safety > 0 && timestep_safety <= 1)) fail("timestep_safety must be in (0, 1]");
+  if (const std::string why = numerics.check(); !why.empty()) fail("numerics: " + why);
   if (!(wall_modulus > 0)) fail("wall_modulus must be > 0");
   if (!(pressure_method.dilation > 0 && pressure_method.dilation < 1)) fail("pressure.dilation must be in (0, 1)");
   if (!(pressure_method.grid > 0 && pressure_method.grid <= pressure_method.dilation * 2))
@@ -106,9 +105,11 @@ std::string cut_recipe(const CutSetup& s) {
                    s.start_offset, s.ramp_time, s.settle_time, s.settle_damping, s.confining_stress, s.cleaning_fraction,
                    s.vertical_damping, s.junk_slot ? " junk 1" : "",  // off: the recipe as before the option
                    s.frame == CutFrameKind::MovingRock ? " frame moving_rock" : "");
-  t += fmt::format("numerics alpha {:.17g} safety {:.17g} wallE {:.17g} p {:.17g} {:.17g} {:.17g} every {} out {:.17g}\n",
-                   s.local_damping, s.timestep_safety, s.wall_modulus, s.pressure_method.dilation,
-                   s.pressure_method.grid, s.pressure_method.max_arc, s.pressure_update_steps, s.output_interval);
+  // α as the world applies it (0 with dashpots); the damping kind and skin only when not the default.
+  t += fmt::format("numerics alpha {:.17g} safety {:.17g} wallE {:.17g} p {:.17g} {:.17g} {:.17g} every {} out {:.17g}{}\n",
+                   s.numerics.effective_local_damping(), s.numerics.timestep_safety, s.wall_modulus,
+                   s.pressure_method.dilation, s.pressure_method.grid, s.pressure_method.max_arc, s.pressure_update_steps,
+                   s.output_interval, s.numerics.recipe_suffix());
   t += fmt::format("stop {:.17g} {:.17g} {:.17g} {:.17g}\n", s.stop.duration, s.stop.cut_length,
                    s.stop.stderr_tolerance, s.stop.min_duration);
   return t;

@@ -16,6 +16,7 @@
 #include "cutter_dem/cutting/cut_frame.hpp"
 #include "cutter_dem/cutting/cutter_geometry.hpp"
 #include "cutter_dem/cutting/surface_pressure.hpp"
+#include "cutter_dem/engine/dem_numerics.hpp"
 #include "cutter_dem/material/material.hpp"
 
 namespace drillsim::dem::cutting {
@@ -60,8 +61,7 @@ struct CutSetup {
   // the cutter held horizontally (the Galilean test; docs/cutting.md).
   CutFrameKind frame = CutFrameKind::MovingCutter;
   // Fidelity and numerics.
-  double local_damping = 0.7;      // α of the particles' local damping (PFC default)
-  double timestep_safety = 0.8;    // Δt = safety · critical
+  DemNumerics numerics;            // dissipation (local α 0.7 by default), Δt safety, skin (engine/dem_numerics.hpp)
   double wall_modulus = 83e9;      // specimen walls' contact modulus, Pa (k_n = modulus · t)
   PressureSettings pressure_method;
   long pressure_update_steps = 100; // steps between surface/pressure updates

@@ -152,14 +152,14 @@ Specimen make_specimen(const GenesisRecipe& r) {
   const auto pos = place(r, radii, s0, rng);
 
   WorldSettings ws;
-  ws.local_damping = r.local_damping;
-  ws.timestep_safety = r.timestep_safety;
+  r.numerics.apply(ws);
   GenesisBox g{World(ws), radii, s0, r.bulk_density / (1.0 - r.porosity)};
   World& w = g.w;
   ContactModel frictionless;
   frictionless.modulus = r.contact_modulus;
   frictionless.stiffness_ratio = r.stiffness_ratio;
   frictionless.friction = 0.0;  // frictionless grains and walls pack densely and isotropically
+  r.numerics.apply(frictionless);
   w.set_contact_model(frictionless);
   for (std::size_t k = 0; k < radii.size(); ++k) w.add_particle(pos[k].first, pos[k].second, s0 * radii[k], g.rho_p);
   Wall wall;

@@ -39,9 +39,8 @@ void GenesisRecipe::validate() const {
                    2 * radius_min * radius_ratio));
   need(porosity > 0.05 && porosity < 0.5, "porosity must be in (0.05, 0.5)");
   need(isotropic_stress >= 0, "isotropic_stress must be >= 0");
-  need(local_damping >= 0 && local_damping < 1, "local_damping must be in [0, 1)");
+  if (const std::string why = numerics.check(); !why.empty()) need(false, why);
   need(min_contacts >= 0 && min_contacts <= 6, "min_contacts must be in [0, 6]");
-  need(timestep_safety > 0 && timestep_safety <= 1, "timestep_safety must be in (0, 1]");
   const double n = width * height / (3.14159 * radius_min * radius_min);
   need(n < 2e6, fmt::format("about {:.0f} particles: too many (R_min too small for the box)", n));
 }
@@ -52,9 +51,11 @@ std::string GenesisRecipe::text() const {
       "genesis code {}\nwidth {:.17g}\nheight {:.17g}\nradius_min {:.17g}\nradius_ratio {:.17g}\ndistribution {}\n"
       "porosity {:.17g}\nisotropic_stress {:.17g}\nisotropic_tolerance {:.17g}\nbulk_density {:.17g}\n"
       "contact_modulus {:.17g}\nstiffness_ratio {:.17g}\nlocal_damping {:.17g}\ntimestep_safety {:.17g}\n"
-      "min_contacts {}\nseed {}\n",
+      "min_contacts {}\nseed {}\n{}",
       code_version, width, height, radius_min, radius_ratio, radius_distribution, porosity, isotropic_stress, isotropic_tolerance,
-      bulk_density, contact_modulus, stiffness_ratio, local_damping, timestep_safety, min_contacts, seed);
+      bulk_density, contact_modulus, stiffness_ratio, numerics.local_damping, numerics.timestep_safety, min_contacts, seed,
+      // the kind and skin only when not the default (the text of every cached specimen stays)
+      numerics.recipe_suffix().empty() ? "" : "numerics" + numerics.recipe_suffix() + "\n");
 }
 
 }  // namespace drillsim::dem

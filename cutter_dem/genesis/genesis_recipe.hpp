@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cutter_dem/code_version.hpp"
+#include "cutter_dem/engine/dem_numerics.hpp"
 #include "cutter_dem/material/material.hpp"
 
 namespace drillsim::dem {
@@ -20,8 +21,7 @@ struct GenesisRecipe {
   double bulk_density = 2620.0;         // kg/m³
   double contact_modulus = 83e9;        // Pa
   double stiffness_ratio = 3.8;
-  double local_damping = 0.7;
-  double timestep_safety = 0.8;
+  DemNumerics numerics;                 // local damping α 0.7, Δt safety 0.8 (quasi-static packing)
   int min_contacts = 3;                 // fewer: a floater, grown in its cage until it has them
   std::uint64_t seed = 1;
   // The code that makes the packing (code_version.hpp): part of the cache key, so a specimen made

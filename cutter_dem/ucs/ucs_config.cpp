@@ -1,6 +1,7 @@
 #include "cutter_dem/ucs/ucs_config.hpp"
 
 #include "core/error.hpp"
+#include "cutter_dem/material/dem_numerics_config.hpp"
 #include "cutter_dem/material/material_config.hpp"
 
 namespace drillsim::dem {
@@ -23,8 +24,9 @@ UcsScene read_ucs_scene(const Config& root) {
   const Config ld = root.child_or_empty("loading");
   t.platen_speed = ld.quantity("platen_speed", Quantity::Speed, speed, Bounds::positive());
   t.confining_stress = ld.quantity("confining_stress", Quantity::Pressure, 0.0, Bounds::non_negative());
-  t.local_damping = ld.number("local_damping", 0.7, Bounds{0.0, 1.0, false, true});
-  t.timestep_safety = ld.number("timestep_safety", safety, Bounds{0.0, 1.0, true, false});
+  DemNumerics numerics_defaults;
+  numerics_defaults.timestep_safety = safety;  // the preset's; an explicit key wins
+  t.numerics = read_dem_numerics(ld, numerics_defaults);
   t.platen_stiffness_factor = ld.number("platen_stiffness_factor", 10.0, Bounds::positive());
   t.platen_friction = ld.number("platen_friction", 0.0, Bounds::non_negative());
   t.post_peak_fraction = ld.number("post_peak_fraction", 0.6, Bounds::open_fraction());

@@ -11,8 +11,7 @@ void UcsSettings::validate() const {
   need(width > 0 && height > 0, "specimen width and height must be > 0");
   need(platen_speed > 0, "platen_speed must be > 0");
   need(confining_stress >= 0, "confining_stress must be >= 0");
-  need(local_damping >= 0 && local_damping < 1, "local_damping must be in [0, 1)");
-  need(timestep_safety > 0 && timestep_safety <= 1, "timestep_safety must be in (0, 1]");
+  if (const std::string why = numerics.check(); !why.empty()) need(false, why);
   need(post_peak_fraction > 0 && post_peak_fraction < 1, "post_peak_fraction must be in (0, 1)");
   need(max_axial_strain > 0 && max_axial_strain < 0.5, "max_axial_strain must be in (0, 0.5)");
   need(record_every >= 1, "record_every must be >= 1");

@@ -2,6 +2,8 @@
 // The UCS / biaxial test: specimen size, loading and when to stop (plain struct).
 #include <string>
 
+#include "cutter_dem/engine/dem_numerics.hpp"
+
 namespace drillsim::dem {
 
 struct UcsSettings {
@@ -9,8 +11,7 @@ struct UcsSettings {
   double isotropic_stress = 1e6;       // Pa, installed at genesis (about 1% of UCS)
   double platen_speed = 0.05;          // m/s, each platen (closing speed is twice this)
   double confining_stress = 0.0;       // Pa; > 0: biaxial test with servo side walls
-  double local_damping = 0.7;          // PFC's default for quasi-static tests
-  double timestep_safety = 0.8;
+  DemNumerics numerics;                // local damping α 0.7 (PFC's quasi-static default), Δt safety 0.8
   double platen_stiffness_factor = 10; // platen k_n = factor × E_c t (much stiffer than the rock)
   double platen_friction = 0.0;        // frictionless platens (ideal end conditions)
   double post_peak_fraction = 0.6;     // stop when the stress has fallen to this fraction of the peak

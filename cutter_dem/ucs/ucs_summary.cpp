@@ -22,8 +22,9 @@ void fill_ucs_summary(Summary& s, const UcsResult& r, const Specimen& sp, const 
   s.set("loop_seconds", r.loop_seconds);
   s.set("timestep_s", r.timestep);
   s.set("critical_timestep_s", r.critical_timestep);
-  s.set("timestep_safety", u.test.timestep_safety);
-  s.set("local_damping", u.test.local_damping);
+  s.set("timestep_safety", u.test.numerics.timestep_safety);
+  s.set("damping", std::string(damping_name(u.test.numerics.damping)));
+  s.set("local_damping", u.test.numerics.effective_local_damping());
   s.set("platen_speed_m_per_s", u.test.platen_speed);
   s.set("strain_rate_per_s", 2.0 * u.test.platen_speed / r.height0);
   s.set("confining_stress_Pa", u.test.confining_stress);

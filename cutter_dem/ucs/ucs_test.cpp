@@ -32,10 +32,14 @@ UcsResult run_ucs_test(const Specimen& specimen, const Material& material, const
                        const std::function<void(double, const std::string&)>& progress) {
   s.validate();
   WorldSettings ws;
-  ws.local_damping = s.local_damping;
-  ws.timestep_safety = s.timestep_safety;
+  s.numerics.apply(ws);
   ws.min_parallel_particles = s.min_parallel_particles;
   World w = make_bonded_world(specimen, material, ws);
+  {  // dashpots (damping: dashpots) on the grains' contacts and, below, the platens'
+    ContactModel grains = w.contact_model();
+    s.numerics.apply(grains);
+    w.set_contact_model(grains);
+  }
   UcsResult res;
   res.bonds = w.bond_count();
 
@@ -53,6 +57,7 @@ UcsResult run_ucs_test(const Specimen& specimen, const Material& material, const
   platen.model.kn = s.platen_stiffness_factor * material.contact_modulus;  // k_n = factor·E_c·t
   platen.model.stiffness_ratio = material.contact_stiffness_ratio;
   platen.model.friction = s.platen_friction;
+  s.numerics.apply(platen.model);
   const double over = 0.5 * width0;
   const bool biaxial = s.confining_stress > 0.0;
   platen.motion = biaxial ? WallMotion::Servo : WallMotion::Velocity;

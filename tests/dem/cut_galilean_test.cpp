@@ -52,7 +52,7 @@ TEST(CutFrame, MovingRockAndMovingCutterAgreeWithoutLocalDamping) {
   // until ~2.5 ms, then part (round-off grows in a chaotic cut: the neighbour list is rebuilt at
   // other steps when every grain moves), so only the statistics can agree.
   CutSetup cutter_moves = test_cuts::small_cut(0.03e6, 0.008);
-  cutter_moves.local_damping = 0.0;
+  cutter_moves.numerics.local_damping = 0.0;
   cutter_moves.material.seed = 1;
   CutSetup rock_moves = cutter_moves;
   rock_moves.frame = CutFrameKind::MovingRock;

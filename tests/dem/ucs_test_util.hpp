@@ -10,7 +10,7 @@ inline UcsSettings small_settings(double confining_stress = 0.0) {
   s.width = 0.025;
   s.height = 0.05;
   s.platen_speed = 0.1;
-  s.timestep_safety = 0.9;
+  s.numerics.timestep_safety = 0.9;
   s.release_steps = 1000;
   s.confining_stress = confining_stress;
   return s;
