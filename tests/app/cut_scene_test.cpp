@@ -62,6 +62,26 @@ TEST(CutScene, UnknownFrameIsRefusedNamingTheKey) {
   EXPECT_NE(r.output.find("loading.frame"), std::string::npos) << r.output;
 }
 
+TEST(CutScene, BadDampingIsRefusedNamingTheKey) {
+  // An unknown damping kind, a restitution outside the dashpot's range, the other kind's parameter:
+  // exit 2 before any work, naming the key.
+  const std::string src = DRILLSIM_SOURCE_DIR, scene = src + "/configs/scenes/cut_carthage.yaml";
+  struct Case { const char* sets; const char* key; };
+  for (const Case& c : {Case{"--set numerics.damping=viscous", "numerics.damping"},
+                        Case{"--set numerics.damping=dashpots --set numerics.restitution=0", "numerics.restitution"},
+                        Case{"--set numerics.damping=dashpots --set numerics.restitution=1.2", "numerics.restitution"},
+                        Case{"--set numerics.damping=dashpots --set numerics.restitution=0.05", "numerics.restitution"},
+                        Case{"--set numerics.restitution=0.3", "numerics.restitution"},
+                        Case{"--set numerics.damping=dashpots --set numerics.local_damping=0.5", "numerics.local_damping"}}) {
+    const auto r = drillsim::testing::run_drillsim("validate " + scene + " " + c.sets);
+    EXPECT_EQ(r.exit_code, 2) << c.sets << ": " << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.sets << ": " << r.output;
+  }
+  const auto ok = drillsim::testing::run_drillsim(
+      "validate " + scene + " --set numerics.damping=dashpots --set numerics.restitution=0.5");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 TEST(CutScene, ShippedCutScenesValidate) {
   const std::string src = DRILLSIM_SOURCE_DIR;
   for (const char* s : {"cut_carthage", "cut_carthage_bhp20", "cut_carthage_vard300", "cut_profile_csv",
