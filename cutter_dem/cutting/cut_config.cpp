@@ -58,8 +58,20 @@ CutSetup read_cut_setup(const Config& root) {
   s.cutter = read_cutter(root.child_or_include("cutter"));
 
   const Config ld = root.child("loading");
-  s.force = read_time_profile(ld, "force", Quantity::ForcePerLength, std::nullopt, Bounds::non_negative());
-  if (s.force.upper_bound() <= 0) ld.fail("force", "the vertical force must be positive");
+  // control: force (the force is given, the depth is the output) or depth (a scratch: the depth of
+  // cut is given, the forces are the output). Each reads only its own key; the other is an error.
+  s.control = ld.string("control", "force", {"force", "depth"}) == "depth" ? CutControl::Depth : CutControl::Force;
+  if (s.control == CutControl::Force) {
+    if (ld.has("depth")) ld.fail("depth", "a depth of cut is for control: depth; this cut is force-controlled (give "
+                                          "loading.control: depth, or remove loading.depth)");
+    s.force = read_time_profile(ld, "force", Quantity::ForcePerLength, std::nullopt, Bounds::non_negative());
+    if (s.force.upper_bound() <= 0) ld.fail("force", "the vertical force must be positive");
+  } else {
+    if (ld.has("force")) ld.fail("force", "both force and depth control set: a scratch (control: depth) holds the "
+                                          "cutter at loading.depth; remove loading.force");
+    s.depth_of_cut = ld.quantity("depth", Quantity::Length, std::nullopt, Bounds::positive());
+    s.force = TimeProfile::constant(1.0);  // unused by a scratch (the profile checks need one)
+  }
   s.speed = read_time_profile(ld, "speed", Quantity::Speed, std::nullopt, Bounds::non_negative());
   s.pressure = read_time_profile(ld, "pressure", Quantity::Pressure, 0.0, Bounds::non_negative());
   s.start_offset = ld.quantity("start_offset", Quantity::Length, s.start_offset, Bounds::positive());

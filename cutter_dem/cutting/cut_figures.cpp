@@ -1,12 +1,13 @@
 #include "cutter_dem/cutting/cut_figures.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "core/steady_state.hpp"
 
 namespace drillsim::dem::cutting {
 
-CutFigures compute_cut_figures(const CutSeries& s, double distance) {
+CutFigures compute_cut_figures(const CutSeries& s, double distance, double depth_of_cut) {
   CutFigures f;
   const std::size_t n = s.size();
   if (n == 0) return f;
@@ -20,7 +21,8 @@ CutFigures compute_cut_figures(const CutSeries& s, double distance) {
   const std::vector<double> fh(s.force_horizontal_N_per_m.begin() + 1, s.force_horizontal_N_per_m.end());
   const std::vector<double> fv(s.force_vertical_N_per_m.begin() + 1, s.force_vertical_N_per_m.end());
   if (!depth.empty()) {
-    const SteadyStateEstimate d = steady_state(depth);
+    // A scratch holds the depth: its transient is the force's (the cutter entering the rock).
+    const SteadyStateEstimate d = depth_of_cut > 0 ? batch_means(depth, steady_state(fh).start_index) : steady_state(depth);
     f.mean_cut_depth_m = d.mean;
     f.mean_cut_depth_stderr_m = d.stderr_;
     f.steady_batches = d.batches;
@@ -30,6 +32,14 @@ CutFigures compute_cut_figures(const CutSeries& s, double distance) {
     f.mean_horizontal_force_stderr_N_per_m = h.stderr_;
     f.mean_vertical_force_N_per_m = mean_of(fv, d.start_index, fv.size());
     f.mean_vertical_force_stderr_N_per_m = batch_means(fv, d.start_index).stderr_;
+  }
+  if (depth_of_cut > 0) {  // intrinsic specific energy and drag ratio (Detournay & Defourny 1992), w = 1 m
+    f.depth_of_cut_m = depth_of_cut;
+    f.specific_energy_Pa = f.mean_horizontal_force_N_per_m / depth_of_cut;
+    f.specific_energy_stderr_Pa = f.mean_horizontal_force_stderr_N_per_m / depth_of_cut;
+    f.drag_ratio = f.mean_horizontal_force_N_per_m != 0
+                       ? f.mean_vertical_force_N_per_m / f.mean_horizontal_force_N_per_m
+                       : std::numeric_limits<double>::quiet_NaN();
   }
   f.mean_speed_m_per_s = f.duration_s > 0 ? distance / f.duration_s : 0.0;
   f.material_removal_rate_m2_per_s = f.final_cut_depth_m * f.mean_speed_m_per_s;

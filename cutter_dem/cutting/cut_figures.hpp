@@ -9,6 +9,7 @@
 
 namespace drillsim::dem::cutting {
 
-CutFigures compute_cut_figures(const CutSeries& s, double distance_cut_m);
+/// depth_of_cut_m > 0: a scratch (its steady window from F_h; ε and ζ filled).
+CutFigures compute_cut_figures(const CutSeries& s, double distance_cut_m, double depth_of_cut_m = 0.0);
 
 }  // namespace drillsim::dem::cutting

@@ -132,6 +132,13 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("mean_vertical_force_N_per_m", f.mean_vertical_force_N_per_m);
   sm.set("mean_vertical_force_stderr_N_per_m", f.mean_vertical_force_stderr_N_per_m);
   sm.set("mse_Pa", f.mse_Pa);
+  sm.set("control", std::string(s.control == CutControl::Depth ? "depth" : "force"));
+  if (s.control == CutControl::Depth) {  // a scratch: the forces are the output
+    sm.set("depth_of_cut_m", f.depth_of_cut_m);
+    sm.set("specific_energy_Pa", f.specific_energy_Pa);
+    sm.set("specific_energy_stderr_Pa", f.specific_energy_stderr_Pa);
+    sm.set("drag_ratio", f.drag_ratio);
+  }
   sm.set("material_removal_rate_m2_per_s", f.material_removal_rate_m2_per_s);
   sm.set("initial_penetration_rate_m_per_s", f.initial_penetration_rate_m_per_s);
   sm.set("initial_penetration_duration_s", f.initial_penetration_duration_s);

@@ -55,6 +55,8 @@ struct CutFigures {
   double energy_residual_fraction = 0;          // |residual| / input
   double cut_length_m = 0, duration_s = 0;
   double mean_speed_m_per_s = 0;
+  // A scratch (control: depth) only: the depth held, ε = F_h/(w d) and its standard error, ζ = F_v/F_h.
+  double depth_of_cut_m = 0, specific_energy_Pa = 0, specific_energy_stderr_Pa = 0, drag_ratio = 0;
 };
 
 struct CutResult {

@@ -44,6 +44,15 @@ class ThreadScope {
   int saved_ = 1;
 };
 
+/// Removes the grains that the cutter's outline at `tip` would overlap (a scratch's starting pocket).
+void remove_grains_under_cutter(World& w, const CutterGeometry& g, Point tip) {
+  const Particles& P = w.particles();
+  std::vector<ParticleId> pocket;
+  for (std::size_t k = 0; k < P.size(); ++k)
+    if (disk_overlaps_cutter(g, tip, P.x[k], P.y[k], P.radius[k])) pocket.push_back(P.id[k]);
+  for (ParticleId id : pocket) w.remove_particle(id);
+}
+
 CutSnapshot snapshot_of(World& w, const CutterHandle& cutter, const CutterGeometry& g, double t) {
   CutSnapshot s;
   static_cast<ParticleSnapshot&>(s) = ParticleSnapshot::of(w);
@@ -149,11 +158,16 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   // The reference is fixed to the rock: C = reference(x_tip − rock_shift) − y_tip.
   auto depth_of = [&](Point tip) { return reference.at(frame.in_rock(tip.x)) - tip.y; };
 
-  // The cutter is lowered onto the grains near the left end (a small gap left).
+  // Force control: the cutter is lowered onto the grains near the left end (a small gap left).
+  // Depth control (a scratch): its tip is held at the depth of cut below the mean surface, in a
+  // pocket cut to its outline (the grains it would overlap are removed), as a scratch starts.
+  const bool scratch = s.control == CutControl::Depth;
   const double tip_x = s.start_offset;
   const double reach = cutter_front_reach(s.cutter);
-  const double tip_y = reference.at(tip_x) + 0.02 * r_min;
+  const double tip_y = scratch ? surface - s.depth_of_cut : reference.at(tip_x) + 0.02 * r_min;
+  if (scratch) remove_grains_under_cutter(w, s.cutter, {tip_x, tip_y});
   const CutterHandle cutter = add_cutter(w, s.cutter, {tip_x, tip_y});
+  if (scratch) w.bodies()[cutter.body].dynamic_y = false;  // held: its vertical speed stays 0
   // A grain rolls on the cutter's face as on another grain (its shape): the material's μ_r.
   for (std::size_t wall_index : cutter.walls) {
     w.walls()[wall_index].model.rolling_friction = s.material.rolling_friction;
@@ -198,6 +212,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   auto step_once = [&](double force, double pressure, double vx, bool damped) {
     if (steps % s.pressure_update_steps == 0) update_pressure(pressure);
     body = &w.bodies()[cutter.body];
+    if (scratch) force = 0.0, damped = false;  // held at its depth: no load, no settling
     double fy = -force + pc_y;
     if (damped) {
       const double d = local_damping_force(body->force_y + fy, body->vy, s.settle_damping);
@@ -305,7 +320,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
       for (std::size_t k = 0; k < res.cracks.size() && k < crack_shift.size(); ++k) res.cracks[k].x -= crack_shift[k];
     res.stop_reason = why;
     if (!S.time_s.empty()) {
-      res.figures = compute_cut_figures(S, distance);
+      res.figures = compute_cut_figures(S, distance, scratch ? s.depth_of_cut : 0.0);
       res.energy_total_input_J_per_m = S.energy_input_J_per_m.back();
       res.energy_total_residual_J_per_m = S.energy_residual_J_per_m.back();
     }
@@ -392,7 +407,9 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
       if (options.progress && steps - last_progress >= 2000) {
         last_progress = steps;
         const double frac = s.stop.duration > 0 ? t / s.stop.duration : distance / s.stop.cut_length;
-        options.progress(std::min(1.0, frac), fmt::format("depth {:.2f} mm", 1e3 * depth));
+        options.progress(std::min(1.0, frac),
+                         scratch ? fmt::format("F_h {:.3g} MN/m", -1e-6 * w.bodies()[cutter.body].force_x)
+                                 : fmt::format("depth {:.2f} mm", 1e3 * depth));
       }
     }
     if (S.time_s.back() < t - 1e-12) sample(t);

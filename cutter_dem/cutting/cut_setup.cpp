@@ -32,6 +32,15 @@ void CutSetup::validate() const {
     fail(fmt::format("the specimen ({:g} x {:g} m) must be at least 20 x 8 of the largest grains ({:g} m) across",
                      specimen.length, specimen.depth, 2 * r_max));
   if (specimen.isotropic_stress < 0) fail("specimen.isotropic_stress must be >= 0");
+  if (control == CutControl::Depth) {
+    if (!(depth_of_cut > 0)) fail("loading.depth: the depth of cut must be > 0");
+    if (depth_of_cut > specimen.depth - 4 * r_max)
+      fail(fmt::format("loading.depth: a depth of cut of {:g} m leaves less than 4 grains of the {:g} m deep specimen "
+                       "below the cutter", depth_of_cut, specimen.depth));
+    if (depth_of_cut > outline_height(cutter))
+      fail(fmt::format("loading.depth: a depth of cut of {:g} m buries the cutter's face ({:g} m high with its blade)",
+                       depth_of_cut, outline_height(cutter)));
+  }
   if (specimen.release_steps < 0) fail("specimen.release_steps must be >= 0");
   if (!(start_offset >= 2 * r_max) || start_offset + cutter_front_reach(cutter) + 4 * r_max >= specimen.length)
     fail(fmt::format("start_offset {:g} m must leave the cutter inside the specimen (>= {:g} m from the left wall)",
@@ -105,6 +114,7 @@ std::string cut_recipe(const CutSetup& s) {
                    s.start_offset, s.ramp_time, s.settle_time, s.settle_damping, s.confining_stress, s.cleaning_fraction,
                    s.vertical_damping, s.junk_slot ? " junk 1" : "",  // off: the recipe as before the option
                    s.frame == CutFrameKind::MovingRock ? " frame moving_rock" : "");
+  if (s.control == CutControl::Depth) t += fmt::format("control depth {:.17g}\n", s.depth_of_cut);  // only when set
   // α as the world applies it (0 with dashpots); the damping kind and skin only when not the default.
   t += fmt::format("numerics alpha {:.17g} safety {:.17g} wallE {:.17g} p {:.17g} {:.17g} {:.17g} every {} out {:.17g}{}\n",
                    s.numerics.effective_local_damping(), s.numerics.timestep_safety, s.wall_modulus,

@@ -35,6 +35,8 @@ struct CutStopRule {
   double min_duration = 0.02;      // s, before the tolerance rule may stop the run
 };
 
+enum class CutControl { Force, Depth };
+
 struct CutSetup {
   Material material;               // includes R_min and the seed
   SpecimenBox specimen;
@@ -60,6 +62,12 @@ struct CutSetup {
   // The frame of the run (cut_frame.hpp): the cutter moves at V (default), or the rock at −V with
   // the cutter held horizontally (the Galilean test; docs/cutting.md).
   CutFrameKind frame = CutFrameKind::MovingCutter;
+  // What holds the cutter vertically: `force` (F(t) down, its vertical motion dynamic: the depth is
+  // the output) or `depth` (a scratch test: the tip held at depth_of_cut below the mean reference
+  // surface, starting in a pocket cut to that depth; the forces are the output: ε = F_h/(w d),
+  // ζ = F_v/F_h). docs/cutting.md, "Scratch".
+  CutControl control = CutControl::Force;
+  double depth_of_cut = 0.0;       // m, control depth
   // Fidelity and numerics.
   DemNumerics numerics;            // dissipation (local α 0.7 by default), Δt safety, skin (engine/dem_numerics.hpp)
   double wall_modulus = 83e9;      // specimen walls' contact modulus, Pa (k_n = modulus · t)

@@ -1,5 +1,7 @@
 #include "cutter_dem/cutting/cutter_geometry.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -48,6 +50,21 @@ double outline_height(const CutterGeometry& g) { return std::max(g.height, g.bla
 
 double cutter_front_reach(const CutterGeometry& g) {
   return std::max(0.0, outline_height(g) * std::tan(g.back_rake));
+}
+
+bool disk_overlaps_cutter(const CutterGeometry& g, Point tip, double cx, double cy, double r) {
+  const auto v = cutter_outline(g, tip);  // convex, counter-clockwise
+  bool inside = true;
+  double nearest2 = 1e300;
+  for (int e = 0; e < 4; ++e) {
+    const Point a = v[e], b = v[(e + 1) % 4];
+    const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+    if (ex * (cy - a.y) - ey * (cx - a.x) < 0) inside = false;
+    const double s = len2 > 0 ? std::clamp(((cx - a.x) * ex + (cy - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
+    const double dx = a.x + s * ex - cx, dy = a.y + s * ey - cy;
+    nearest2 = std::min(nearest2, dx * dx + dy * dy);
+  }
+  return inside || nearest2 < r * r;
 }
 
 CutterHandle add_cutter(World& world, const CutterGeometry& g, Point tip) {

@@ -51,6 +51,9 @@ double outline_height(const CutterGeometry& g);
 /// How far the section reaches ahead of the tip (the face top leans forward), m.
 double cutter_front_reach(const CutterGeometry& g);
 
+/// True when the disk (centre cx, cy, radius r) overlaps the cutter's outline with its tip at `tip`.
+bool disk_overlaps_cutter(const CutterGeometry& g, Point tip, double cx, double cy, double r);
+
 /// Indices of the cutter's body and walls in a world.
 struct CutterHandle {
   std::size_t body = 0;

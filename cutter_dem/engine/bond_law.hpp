@@ -62,6 +62,26 @@ inline BondForces update_bond(BondForces f, const BondProperties& p, double vn, 
   return f;
 }
 
+/// Dashpots in parallel with a bond (fraction β of critical on each of its stiffnesses, with the
+/// pair's reduced mass m_r and reduced inertia I_r, as PFC's viscous damping of bonded contacts):
+///   F̄_n^d = −2β sqrt(m_r k̄_nA) v_n,  F̄_s^d = 2β sqrt(m_r k̄_sA) v_t,  M̄^d = 2β sqrt(I_r k̄_nI) (ω_j − ω_i).
+/// They act on relative motion only (a rigidly moving bonded body is not damped) and are not part
+/// of the bond's state or of its failure check; `energy` is what they dissipate over Δt.
+struct BondDashpot {
+  BondForces forces;
+  double energy = 0.0;
+};
+inline BondDashpot bond_dashpot(const BondProperties& p, double beta, double reduced_mass, double reduced_inertia,
+                                double vn, double vt, double omega_rel, double dt) {
+  const double cn = 2.0 * beta * std::sqrt(reduced_mass * p.kn_area);
+  const double cs = 2.0 * beta * std::sqrt(reduced_mass * p.ks_area);
+  const double cr = 2.0 * beta * std::sqrt(reduced_inertia * p.kn_inertia);
+  BondDashpot d;
+  d.forces = {-cn * vn, cs * vt, cr * omega_rel};
+  d.energy = (cn * vn * vn + cs * vt * vt + cr * omega_rel * omega_rel) * dt;
+  return d;
+}
+
 /// Largest tensile stress on the bond's edge, Pa (tension positive).
 inline double bond_max_tensile_stress(const BondForces& f, const BondProperties& p) {
   return -f.normal / p.area + std::fabs(f.moment) * p.radius / p.inertia;

@@ -20,6 +20,7 @@ double DemNumerics::effective_local_damping() const { return damping == DampingK
 
 void DemNumerics::apply(WorldSettings& ws) const {
   ws.local_damping = effective_local_damping();
+  ws.bond_damping_ratio = damping == DampingKind::Dashpots ? damping_ratio_for_restitution(restitution) : 0.0;
   ws.timestep_safety = timestep_safety;
   ws.skin = skin;
 }

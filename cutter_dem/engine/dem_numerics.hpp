@@ -10,8 +10,11 @@
 //             drags anything moving steadily (a rigidly translating block loses its speed; a cut
 //             seen from the rock's frame cuts deeper: docs/cutting.md, "The Galilean test").
 //   dashpots  normal and shear dashpots on every contact (grains, walls, cutter) set by a
-//             coefficient of restitution e (restitution.hpp): they act on the relative velocity of
-//             touching surfaces only, so rigid and steady motion is left alone; no local damping.
+//             coefficient of restitution e (restitution.hpp), and dashpots of the same fraction of
+//             critical β(e) in parallel with every intact bond (bond_law.hpp, bond_dashpot): they
+//             act on relative velocities only, so rigid and steady motion is left alone; no local
+//             damping. Without the bonds' dashpots the bonded rock is an undamped lattice: a 3 mm
+//             scratch blew bonded chunks out of a crater 10 mm deep (docs/cutting.md, "Scratch").
 #include <string>
 
 #include "cutter_dem/engine/walls.hpp"

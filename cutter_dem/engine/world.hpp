@@ -44,6 +44,9 @@ struct PairCoefficients {
 struct WorldSettings {
   double gravity_x = 0.0, gravity_y = 0.0;  // m/s²
   double local_damping = 0.0;               // α of local damping (PFC default 0.7 for quasi-static)
+  // β of dashpots in parallel with every intact bond (fraction of critical, on the bond's normal,
+  // shear and bending stiffness; bond_law.hpp, bond_dashpot): the bonded rock's own dissipation.
+  double bond_damping_ratio = 0.0;
   double skin = 0.0;                        // Verlet skin, m; 0: 0.25 × the smallest radius
   double fixed_timestep = 0.0;              // s; 0: automatic, Δt = safety × critical
   double timestep_safety = 0.8;             // Δt = safety · min sqrt(m/k)

@@ -197,6 +197,7 @@ void World::forces_kernel(const Team& team) {
   const std::size_t nwc = wc_p_.size(), nwch = chunk_count(nwc, kListChunk);
   const ContactModel m = contact_;
   const double dt = dt_, gx = settings_.gravity_x, gy = settings_.gravity_y;
+  const double bond_beta = settings_.bond_damping_ratio;
   Particles& P = p_;
   std::vector<PendingCrack>& cracks = pending_cracks_[static_cast<std::size_t>(team.id)];
 
@@ -250,6 +251,15 @@ void World::forces_kernel(const Team& team) {
         normal += f.normal;
         shear += f.shear;
         moment = f.moment;
+        if (bond_beta > 0.0) {
+          const BondDashpot dp = bond_dashpot(bprops_[b], bond_beta, 1.0 / (P.inv_mass[i] + P.inv_mass[j]),
+                                              1.0 / (P.inv_inertia[i] + P.inv_inertia[j]), vn, vt,
+                                              P.omega[j] - P.omega[i], dt);
+          normal += dp.forces.normal;
+          shear += dp.forces.shear;
+          moment += dp.forces.moment;
+          if constexpr (kTrack) dash += dp.energy;
+        }
       } else {
         balive_[b] = static_cast<std::uint8_t>(1 + static_cast<int>(fail));
         // Midpoint of the gap (or overlap) between the two surfaces, on the line of centres.

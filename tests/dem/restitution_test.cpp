@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cutter_dem/engine/dem_numerics.hpp"
 #include "cutter_dem/engine/restitution.hpp"
 #include "cutter_dem/engine/world.hpp"
 #include "cutter_dem/genesis/genesis.hpp"
@@ -63,15 +64,19 @@ TEST(Restitution, HeadOnCollisionPartsAtTheRestitutionTheDashpotWasSetFor) {
 }
 
 TEST(Restitution, BondedBlockTranslatingRigidlyKeepsItsVelocityUnderDashpotsNotUnderLocalDamping) {
+  // (The bonds' own dashpots, part of the dashpots kind, act on relative motion as well.)
   Material mat;
   mat.radius_min = 1.0e-3;
   const Specimen sp = make_specimen(GenesisRecipe::of(mat, 0.02, 0.02, 1e6));
-  auto com_velocity_after = [&](double alpha, double beta) {
+  // Each damping kind of DemNumerics as the scenes apply it (world settings, then the contacts).
+  auto com_velocity_after = [&](DampingKind kind) {
+    DemNumerics numerics;
+    numerics.damping = kind;
     WorldSettings ws;
-    ws.local_damping = alpha;
+    numerics.apply(ws);
     World w = make_bonded_world(sp, mat, ws);
     ContactModel m = w.contact_model();
-    m.normal_damping_ratio = m.shear_damping_ratio = beta;
+    numerics.apply(m);
     w.set_contact_model(m);
     Particles& P = w.particles();
     for (std::size_t k = 0; k < P.size(); ++k) { P.vx[k] = 3.0; P.vy[k] = -1.0; }  // the whole block, rigidly
@@ -80,10 +85,10 @@ TEST(Restitution, BondedBlockTranslatingRigidlyKeepsItsVelocityUnderDashpotsNotU
     for (std::size_t k = 0; k < P.size(); ++k) { px += P.mass[k] * P.vx[k]; py += P.mass[k] * P.vy[k]; mass += P.mass[k]; }
     return std::array<double, 2>{px / mass, py / mass};
   };
-  const auto dashpots = com_velocity_after(0.0, damping_ratio_for_restitution(0.3));
+  const auto dashpots = com_velocity_after(DampingKind::Dashpots);  // contacts and bonds, e = 0.3
   EXPECT_NEAR(dashpots[0], 3.0, 1e-9);   // only internal pair forces: momentum kept to round-off
   EXPECT_NEAR(dashpots[1], -1.0, 1e-9);
-  const auto local = com_velocity_after(0.7, 0.0);
+  const auto local = com_velocity_after(DampingKind::Local);  // α = 0.7
   std::printf("centre-of-mass velocity after 2000 steps: dashpots (%.12g, %.12g), local α 0.7 (%.6g, %.6g) m/s\n",
               dashpots[0], dashpots[1], local[0], local[1]);
   // Local damping opposes each grain's absolute velocity with α|F|: the block's residual stresses
