@@ -82,6 +82,32 @@ TEST(CutScene, BadDampingIsRefusedNamingTheKey) {
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
+TEST(CutScene, ScratchControlIsCheckedNamingTheKey) {
+  // control: depth takes loading.depth and no force; control: force takes no depth.
+  struct Case { const char* loading; const char* key; int code; };
+  for (const Case& c : {Case{"1 MN/m\n  control: depth\n  depth: 2 mm", "loading.force", 2},
+                        Case{"1 MN/m\n  depth: 2 mm", "loading.depth", 2},
+                        Case{"1 MN/m\n  control: scratch", "loading.control", 2}}) {
+    const auto r = drillsim::testing::run_drillsim("validate " + scene_with_force("control", c.loading).string());
+    EXPECT_EQ(r.exit_code, c.code) << c.loading << ": " << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.loading << ": " << r.output;
+  }
+  const fs::path dir = fs::temp_directory_path() / "drillsim_cut_scene_test";
+  const std::string src = DRILLSIM_SOURCE_DIR;
+  auto scratch = [&](const std::string& depth) {
+    std::ofstream(dir / "scratch.yaml") << "scene: cut\nmaterial: " << src << "/configs/materials/carthage_limestone.yaml\n"
+                                        << "cutter: " << src << "/configs/cutters/pdc_13mm_20deg.yaml\n"
+                                        << "loading: {control: depth, depth: " << depth << ", speed: 2 m/s}\n";
+    return drillsim::testing::run_drillsim("validate " + (dir / "scratch.yaml").string());
+  };
+  EXPECT_EQ(scratch("3 mm").exit_code, 0);
+  for (const char* bad : {"0 mm", "-1 mm", "60 mm"}) {  // not > 0; below the 50 mm specimen's bottom
+    const auto r = scratch(bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("depth"), std::string::npos) << bad << ": " << r.output;
+  }
+}
+
 TEST(CutScene, ShippedCutScenesValidate) {
   const std::string src = DRILLSIM_SOURCE_DIR;
   for (const char* s : {"cut_carthage", "cut_carthage_bhp20", "cut_carthage_vard300", "cut_profile_csv",
