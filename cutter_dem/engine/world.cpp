@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "cutter_dem/engine/contact_law.hpp"
+#include "cutter_dem/engine/rolling_resistance.hpp"
 
 namespace drillsim::dem {
 
@@ -46,6 +47,7 @@ void World::add_bond(ParticleId a, ParticleId b, const BondProperties& props) {
   bforces_.push_back({});
   balive_.push_back(1);
   bshear_.push_back(0.0);  // the pair's contact state moves here from the Verlet list at the rebuild
+  broll_.push_back(0.0);
   bcoef_.push_back({});
   coefficients_stale_ = true;
   rebuild_requested_ = true;
@@ -182,6 +184,23 @@ EnergyAccount World::energy() const {
   };
   for (std::size_t q = 0; q < pi_.size(); ++q) e.contact_strain += pair_strain(pi_[q], pj_[q], pshear_[q]);
   for (std::size_t b = 0; b < bi_.size(); ++b) e.contact_strain += pair_strain(bi_[b], bj_[b], bshear_[b]);
+  // The rolling springs (rolling_resistance.hpp), where the model has them.
+  auto pair_roll = [&](std::uint32_t i, std::uint32_t j, double moment) {
+    const double ri = p_.radius[i], rj = p_.radius[j], rr = ri * rj / (ri + rj);
+    return rolling_strain_energy(moment, rolling_stiffness(pair_normal_stiffness(contact_, ri, rj),
+                                                           contact_.rolling_friction, rr));
+  };
+  for (std::size_t q = 0; q < proll_.size(); ++q)
+    if (proll_[q] != 0.0) e.contact_strain += pair_roll(pi_[q], pj_[q], proll_[q]);
+  for (std::size_t b = 0; b < broll_.size(); ++b)
+    if (broll_[b] != 0.0) e.contact_strain += pair_roll(bi_[b], bj_[b], broll_[b]);
+  for (std::size_t c = 0; c < wc_roll_.size(); ++c)
+    if (wc_roll_[c] != 0.0) {
+      const Wall& w = walls_[wc_wall_[c]];
+      const double r = p_.radius[wc_p_[c]];
+      e.contact_strain += rolling_strain_energy(
+          wc_roll_[c], rolling_stiffness(w.model.kn + w.model.modulus, w.model.rolling_friction, r));
+    }
   for (std::size_t c = 0; c < wc_p_.size(); ++c) {
     const Wall& w = walls_[wc_wall_[c]];
     const auto k = wc_p_[c];
@@ -202,8 +221,8 @@ std::size_t World::memory_bytes() const {
   std::size_t n = 0;
   auto add = [&](const auto& v) { n += v.capacity() * sizeof(v[0]); };
   for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.theta, &p_.omega, &p_.fx, &p_.fy, &p_.torque, &p_.fext_x,
-                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &bshear_, &pfx_, &pfy_, &pti_, &ptj_,
-                  &bfx_, &bfy_, &bti_, &btj_, &wc_shear_, &wc_fx_, &wc_fy_, &wc_torque_, &wc_kn_,
+                  &p_.fext_y, &p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia, &pshear_, &proll_, &bshear_, &broll_, &pfx_, &pfy_, &pti_, &ptj_,
+                  &bfx_, &bfy_, &bti_, &btj_, &wc_shear_, &wc_roll_, &wc_fx_, &wc_fy_, &wc_torque_, &wc_kn_,
                   &wc_work_, &wc_slip_, &wc_dash_, &unit_slip_, &unit_dash_, &chunk_damp_, &chunk_grav_,
                   &chunk_ext_, &chunk_v2_})
     add(*v);

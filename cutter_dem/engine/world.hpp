@@ -142,6 +142,8 @@ class World {
   void build_wall_candidates();
   void build_gather_lists();
   void compute_timestep();
+  double dashpot_step_factor() const;
+  bool rolls() const;                  // the grains' or a wall's contacts have rolling resistance  // ≤ 1: the stable step's reduction for the world's dashpots
   bool needs_rebuild() const;
 
   void partition_into_blocks();
@@ -173,6 +175,7 @@ class World {
   std::vector<std::uint32_t> pi_, pj_;
   std::vector<PairKey> pkey_;
   std::vector<double> pshear_;
+  std::vector<double> proll_;  // rolling moment (rolling_resistance.hpp); sized only when the model rolls
   std::vector<PairCoefficients> pcoef_;  // per pair: k_n and c_n of the contact model (set at a rebuild)
   bool coefficients_stale_ = true;        // the contact model changed since pcoef_ was filled
   std::vector<std::uint32_t> touch_list_;  // scratch: the touching pairs of each block / chunk, this step
@@ -195,6 +198,7 @@ class World {
   std::vector<BondForces> bforces_;
   std::vector<std::uint8_t> balive_;  // 1 intact; 2/3 broke this step (tensile/shear); 0 broken
   std::vector<double> bshear_;                // contact shear state of the bonded pair (as pshear_)
+  std::vector<double> broll_;                 // its contact's rolling moment (as proll_)
   std::vector<PairCoefficients> bcoef_;       // contact k_n, c_n of the bonded pair (as pcoef_)
   // Cross-block bonds: force on i (x, y) and torques on i and j, contact and bond together.
   std::vector<double> bfx_, bfy_, bti_, btj_;
@@ -203,7 +207,7 @@ class World {
   // force and torque on the particle, whether it touches, k_n, wall work, slip and dashpot energy.
   std::vector<std::uint32_t> wc_wall_, wc_p_;
   std::vector<PairKey> wc_key_;
-  std::vector<double> wc_shear_;
+  std::vector<double> wc_shear_, wc_roll_;
   std::vector<double> wc_fx_, wc_fy_, wc_torque_, wc_kn_, wc_work_, wc_slip_, wc_dash_;
   std::vector<std::uint8_t> wc_touch_;
 

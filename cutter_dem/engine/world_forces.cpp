@@ -28,15 +28,22 @@ struct PairForce {
   double slip = 0, dashpot = 0;  // slip includes the rolling resistance's dissipation
 };
 
-/// Adds the rolling resistance (rolling_resistance.hpp) of a contact with normal force `normal`,
-/// rolling radius r_roll and inverse inertias inv_ii, inv_ij (a wall: inv_ij = 0) to the torques
-/// ti (on i) and tj (on j), and its dissipation to `slip`.
-inline void add_rolling(double omega_rel, double normal, double r_roll, double inv_ii, double inv_ij,
-                        const ContactModel& m, double dt, double& ti, double& tj, double& slip) {
-  const RollingResponse rr = rolling_resistance(omega_rel, normal, m.rolling_friction, r_roll, 1.0 / (inv_ii + inv_ij), dt);
+/// Steps the rolling spring (rolling_resistance.hpp) of a contact of normal stiffness kn, elastic
+/// normal force fn and rolling radius r_roll: updates its state `moment`, adds it to the torques ti
+/// (on i) and tj (on j), and its slip to `slip`.
+inline void add_rolling(double omega_rel, double kn, double fn, double r_roll, const ContactModel& m, double dt,
+                        double& moment, double& ti, double& tj, double& slip) {
+  const double kr = rolling_stiffness(kn, m.rolling_friction, r_roll);
+  const RollingResponse rr = rolling_resistance(omega_rel, fn, moment, m.rolling_friction, r_roll, kr, dt);
+  moment = rr.moment;
   ti += rr.moment;
   tj -= rr.moment;
-  slip += rr.energy;
+  slip += rr.slip;
+}
+
+/// Spring energy a rolling moment still holds when its contact ends (booked as friction).
+inline double released_rolling(double moment, double kn, double mu_r, double r_roll) {
+  return rolling_strain_energy(moment, rolling_stiffness(kn, mu_r, r_roll));
 }
 
 /// Coefficients of the contact between two disks of masses mi, mj (a wall: ri = rj, mj = inf).
@@ -73,8 +80,9 @@ inline ContactCoefficients cached_coefficients(const Particles& P, std::uint32_t
   return c;
 }
 
-/// Force of a pair that touches (d² < (R_i + R_j)², decided by the caller).
-inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_t j, double& shear,
+/// Force of a pair that touches (d² < (R_i + R_j)², decided by the caller); `roll` is its rolling
+/// moment state (nullptr when the model does not roll).
+inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_t j, double& shear, double* roll,
                                const PairCoefficients& pc, const ContactModel& m, double dt) {
   const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], d2 = dx * dx + dy * dy;
   const double ri = P.radius[i], rj = P.radius[j], rs = ri + rj;
@@ -93,9 +101,8 @@ inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_
   shear = r.shear_spring;
   PairForce f{-r.normal * nx + r.shear * tx, -r.normal * ny + r.shear * ty, ri * r.shear, rj * r.shear,
               r.slip_energy, r.dashpot_energy};
-  if (m.rolling_friction > 0.0)
-    add_rolling(P.omega[i] - P.omega[j], r.normal, ri * rj / rs, P.inv_inertia[i], P.inv_inertia[j], m, dt, f.ti, f.tj,
-                f.slip);
+  if (roll)
+    add_rolling(P.omega[i] - P.omega[j], pc.kn, pc.kn * (rs - d), ri * rj / rs, m, dt, *roll, f.ti, f.tj, f.slip);
   return f;
 }
 
@@ -142,16 +149,17 @@ inline double released_energy(const Particles& P, std::uint32_t i, std::uint32_t
 /// the other end, touching[end-begin-1] downwards, with no branch either, then drop their state.
 template <bool kTrack>
 inline std::size_t find_touching(const Particles& P, const std::vector<std::uint32_t>& pi,
-                                 const std::vector<std::uint32_t>& pj, std::vector<double>& pshear, std::size_t begin,
-                                 std::size_t end, std::uint32_t* touching, const ContactModel& m, double dt,
-                                 double* slip) {
+                                 const std::vector<std::uint32_t>& pj, std::vector<double>& pshear, double* proll,
+                                 const std::vector<PairCoefficients>& pcoef, std::size_t begin, std::size_t end,
+                                 std::uint32_t* touching, const ContactModel& m, double dt, double* slip) {
   std::size_t n = 0, released = 0;
   std::uint32_t* const last = touching + (end - begin) - 1;
   for (std::size_t q = begin; q < end; ++q) {
     const std::uint32_t i = pi[q], j = pj[q];
     const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], rs = P.radius[i] + P.radius[j];
     const std::size_t touch = dx * dx + dy * dy < rs * rs;
-    const std::size_t release = (touch ^ 1u) & static_cast<std::size_t>(pshear[q] != 0.0);
+    const bool state = pshear[q] != 0.0 || (proll && proll[q] != 0.0);
+    const std::size_t release = (touch ^ 1u) & static_cast<std::size_t>(state);
     touching[n] = static_cast<std::uint32_t>(q);
     n += touch;
     *(last - released) = static_cast<std::uint32_t>(q);  // n + released <= end - begin: no overlap
@@ -161,6 +169,11 @@ inline std::size_t find_touching(const Particles& P, const std::vector<std::uint
     const std::uint32_t q = *(last - r);
     if constexpr (kTrack) *slip += released_energy(P, pi[q], pj[q], pshear[q], m, dt);
     pshear[q] = 0.0;
+    if (proll) {
+      const double ri = P.radius[pi[q]], rj = P.radius[pj[q]];
+      if constexpr (kTrack) *slip += released_rolling(proll[q], pcoef[q].kn, m.rolling_friction, ri * rj / (ri + rj));
+      proll[q] = 0.0;
+    }
   }
   return n;
 }
@@ -198,6 +211,9 @@ void World::forces_kernel(const Team& team) {
   const ContactModel m = contact_;
   const double dt = dt_, gx = settings_.gravity_x, gy = settings_.gravity_y;
   const double bond_beta = settings_.bond_damping_ratio;
+  // Rolling moments (rolling_resistance.hpp): arrays sized at the rebuild when anything rolls.
+  double* const proll = proll_.empty() ? nullptr : proll_.data();
+  double* const broll = broll_.empty() ? nullptr : broll_.data();
   Particles& P = p_;
   std::vector<PendingCrack>& cracks = pending_cracks_[static_cast<std::size_t>(team.id)];
 
@@ -218,6 +234,10 @@ void World::forces_kernel(const Team& team) {
       if constexpr (kTrack) slip += released_energy(P, i, j, bshear_[b], m, dt);
       bshear_[b] = 0.0;
     }
+    if (broll && !touching && broll[b] != 0.0) {  // and its rolling spring
+      if constexpr (kTrack) slip += released_rolling(broll[b], bcoef_[b].kn, m.rolling_friction, ri * rj / rs);
+      broll[b] = 0.0;
+    }
     if (!intact && !touching) return 0;
     const double d = sqrt_nonneg(d2);
     double nx = 1.0, ny = 0.0;  // coincident centres: any direction will do
@@ -235,9 +255,9 @@ void World::forces_kernel(const Team& team) {
       normal = r.normal;
       shear = r.shear;
       if constexpr (kTrack) { slip += r.slip_energy; dash += r.dashpot_energy; }
-      if (m.rolling_friction > 0.0) {
+      if (broll) {
         double unused = 0.0, e = 0.0;
-        add_rolling(P.omega[i] - P.omega[j], r.normal, ri * rj / rs, P.inv_inertia[i], P.inv_inertia[j], m, dt, roll,
+        add_rolling(P.omega[i] - P.omega[j], bcoef_[b].kn, bcoef_[b].kn * (rs - d), ri * rj / rs, m, dt, broll[b], roll,
                     unused, e);
         if constexpr (kTrack) slip += e;
       }
@@ -284,7 +304,7 @@ void World::forces_kernel(const Team& team) {
     }
     double slip = 0.0, dash = 0.0;
     std::uint32_t* touching = touch_list_.data() + block_pair_start_[blk];
-    const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, block_pair_start_[blk],
+    const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, proll, pcoef_, block_pair_start_[blk],
                                                  block_pair_start_[blk + 1], touching, m, dt, &slip);
     // Pairs come sorted by i (and j > i): i's own pairs are one run, after every pair in which it
     // is j, so its sums are kept in registers over the run — the same additions in the same order.
@@ -298,7 +318,7 @@ void World::forces_kernel(const Team& team) {
         cur = i; open = true;
         ax = P.fx[i]; ay = P.fy[i]; at = P.torque[i];
       }
-      const PairForce f = contact_force(P, i, j, pshear_[q], pcoef_[q], m, dt);
+      const PairForce f = contact_force(P, i, j, pshear_[q], proll ? proll + q : nullptr, pcoef_[q], m, dt);
       ax += f.fx; ay += f.fy; at += f.ti;
       P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += f.tj;
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
@@ -326,11 +346,11 @@ void World::forces_kernel(const Team& team) {
       pfx_[c] = pfy_[c] = pti_[c] = ptj_[c] = 0.0;
     }
     std::uint32_t* touching = touch_list_.data() + begin;
-    const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, begin, end, touching, m, dt, &slip);
+    const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, proll, pcoef_, begin, end, touching, m, dt, &slip);
     for (std::size_t t = 0; t < nt; ++t) {
       const std::uint32_t q = touching[t];
       const std::size_t c = q - cross_pair_start_;
-      const PairForce f = contact_force(P, pi_[q], pj_[q], pshear_[q], pcoef_[q], m, dt);
+      const PairForce f = contact_force(P, pi_[q], pj_[q], pshear_[q], proll ? proll + q : nullptr, pcoef_[q], m, dt);
       pfx_[c] = f.fx; pfy_[c] = f.fy; pti_[c] = f.ti; ptj_[c] = f.tj;
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
     }
@@ -367,6 +387,10 @@ void World::forces_kernel(const Team& team) {
           wc_slip_[c] = linear_contact(0.0, 0.0, 0.0, wc_shear_[c], cc, dt).slip_energy;
           wc_shear_[c] = 0.0;
         }
+        if (!wc_roll_.empty() && wc_roll_[c] != 0.0) {
+          wc_slip_[c] += released_rolling(wc_roll_[c], w.model.kn + w.model.modulus, w.model.rolling_friction, r);
+          wc_roll_[c] = 0.0;
+        }
         continue;
       }
       const double d = sqrt_nonneg(d2);
@@ -382,9 +406,9 @@ void World::forces_kernel(const Team& team) {
       wc_touch_[c] = 1;
       wc_fx_[c] = fx; wc_fy_[c] = fy; wc_torque_[c] = r * res.shear;
       double roll_slip = 0.0;
-      if (w.model.rolling_friction > 0.0) {  // the wall does not turn; I_r = I of the grain
+      if (w.model.rolling_friction > 0.0) {  // the wall does not turn: ω_rel = ω of the grain
         double unused = 0.0;
-        add_rolling(P.omega[k], res.normal, r, P.inv_inertia[k], 0.0, w.model, dt, wc_torque_[c], unused, roll_slip);
+        add_rolling(P.omega[k], cc.kn, cc.kn * (r - d), r, w.model, dt, wc_roll_[c], wc_torque_[c], unused, roll_slip);
       }
       wc_kn_[c] = cc.kn;
       wc_work_[c] = (fx * w.vx + fy * w.vy) * dt;

@@ -14,6 +14,7 @@
 #include "cutter_dem/engine/chunking.hpp"
 #include "cutter_dem/engine/gather_kind.hpp"
 #include "cutter_dem/engine/world.hpp"
+#include "cutter_dem/engine/rolling_resistance.hpp"
 
 namespace drillsim::dem {
 
@@ -49,7 +50,7 @@ bool World::needs_rebuild() const {
 
 void World::rebuild() {
   // State to carry over, keyed by ids (storage indices are about to change).
-  Carried contacts, wall_contacts;
+  Carried contacts, wall_contacts, roll_states, wall_roll_states;
   for (std::size_t q = 0; q < pi_.size(); ++q)
     if (pshear_[q] != 0.0) contacts.emplace_back(pkey_[q], pshear_[q]);
   // Bonded pairs' contacts, intact or broken since the last rebuild (a pair is in one list only).
@@ -57,13 +58,20 @@ void World::rebuild() {
     if (bshear_[b] != 0.0) contacts.emplace_back(pair_key(bid_a_[b], bid_b_[b]), bshear_[b]);
   for (std::size_t c = 0; c < wc_p_.size(); ++c)
     if (wc_shear_[c] != 0.0) wall_contacts.emplace_back(wc_key_[c], wc_shear_[c]);
-  std::sort(contacts.begin(), contacts.end());
-  std::sort(wall_contacts.begin(), wall_contacts.end());
+  // The rolling moments likewise (arrays empty when nothing rolls).
+  for (std::size_t q = 0; q < proll_.size(); ++q)
+    if (proll_[q] != 0.0) roll_states.emplace_back(pkey_[q], proll_[q]);
+  for (std::size_t b = 0; b < broll_.size(); ++b)
+    if (broll_[b] != 0.0) roll_states.emplace_back(pair_key(bid_a_[b], bid_b_[b]), broll_[b]);
+  for (std::size_t c = 0; c < wc_roll_.size(); ++c)
+    if (wc_roll_[c] != 0.0) wall_roll_states.emplace_back(wc_key_[c], wc_roll_[c]);
+  for (Carried* list : {&contacts, &wall_contacts, &roll_states, &wall_roll_states}) std::sort(list->begin(), list->end());
 
   remove_pending_particles();
   if (p_.size() == 0) {
     pi_.clear(); pj_.clear(); pkey_.clear(); pshear_.clear(); wc_p_.clear(); wc_wall_.clear(); wc_key_.clear();
-    wc_shear_.clear(); bi_.clear(); bj_.clear(); bshear_.clear(); partition_into_blocks(); build_gather_lists();
+    wc_shear_.clear(); bi_.clear(); bj_.clear(); bshear_.clear(); proll_.clear(); broll_.clear(); wc_roll_.clear();
+    partition_into_blocks(); build_gather_lists();
     compute_pair_coefficients(); dt_critical_ = std::numeric_limits<double>::infinity();
     if (settings_.fixed_timestep > 0) dt_ = settings_.fixed_timestep;
     rebuild_requested_ = false;
@@ -88,6 +96,16 @@ void World::rebuild() {
   wc_shear_.resize(wc_p_.size());
   for (std::size_t c = 0; c < wc_p_.size(); ++c)
     wc_shear_[c] = wall_contacts.empty() ? 0.0 : find_carried(wall_contacts, wc_key_[c]);
+  const bool rolling = rolls();
+  proll_.assign(rolling ? pi_.size() : 0, 0.0);
+  broll_.assign(rolling ? bi_.size() : 0, 0.0);
+  wc_roll_.assign(rolling ? wc_p_.size() : 0, 0.0);
+  if (!roll_states.empty()) {
+    for (std::size_t q = 0; q < proll_.size(); ++q) proll_[q] = find_carried(roll_states, pkey_[q]);
+    for (std::size_t b = 0; b < broll_.size(); ++b) broll_[b] = find_carried(roll_states, pair_key(bid_a_[b], bid_b_[b]));
+  }
+  if (!wall_roll_states.empty())
+    for (std::size_t c = 0; c < wc_roll_.size(); ++c) wc_roll_[c] = find_carried(wall_roll_states, wc_key_[c]);
 
   build_gather_lists();
   compute_pair_coefficients();
@@ -361,12 +379,16 @@ void World::compute_timestep() {
   const std::size_t n = p_.size();
   std::vector<double> kt(n, 0.0), kr(n, 0.0);
   const double inv_ratio = 1.0 / contact_.stiffness_ratio;
+  // The rolling spring's k_r (rolling_resistance.hpp) acts on the rotation like k_s R² does.
+  auto roll_k = [&](double kn, double ri, double rj) {
+    return contact_.rolling_friction > 0.0 ? rolling_stiffness(kn, contact_.rolling_friction, ri * rj / (ri + rj)) : 0.0;
+  };
   for (std::size_t q = 0; q < pi_.size(); ++q) {
     const auto i = pi_[q], j = pj_[q];
     const double ri = p_.radius[i], rj = p_.radius[j];
     const double kn = pair_normal_stiffness(contact_, ri, rj), ks = kn * inv_ratio;
     kt[i] += kn + ks; kt[j] += kn + ks;
-    kr[i] += ks * ri * ri; kr[j] += ks * rj * rj;
+    kr[i] += ks * ri * ri + roll_k(kn, ri, rj); kr[j] += ks * rj * rj + roll_k(kn, ri, rj);
   }
   for (std::size_t b = 0; b < bi_.size(); ++b) {
     const auto i = bi_[b], j = bj_[b];
@@ -374,7 +396,7 @@ void World::compute_timestep() {
     const double ri = p_.radius[i], rj = p_.radius[j];
     const double kn = pair_normal_stiffness(contact_, ri, rj), ks = kn * inv_ratio;
     kt[i] += kn + ks; kt[j] += kn + ks;
-    kr[i] += ks * ri * ri; kr[j] += ks * rj * rj;
+    kr[i] += ks * ri * ri + roll_k(kn, ri, rj); kr[j] += ks * rj * rj + roll_k(kn, ri, rj);
     const BondProperties& bp = bprops_[b];
     kt[i] += bp.kn_area + bp.ks_area; kt[j] += bp.kn_area + bp.ks_area;
     kr[i] += bp.kn_inertia + bp.ks_area * p_.radius[i] * p_.radius[i];
@@ -385,7 +407,7 @@ void World::compute_timestep() {
     const auto k = wc_p_[c];
     const double kn = w.model.kn + w.model.modulus, ks = kn / w.model.stiffness_ratio;
     kt[k] += kn + ks;
-    kr[k] += ks * p_.radius[k] * p_.radius[k];
+    kr[k] += ks * p_.radius[k] * p_.radius[k] + rolling_stiffness(kn, w.model.rolling_friction, p_.radius[k]);
   }
   // A particle with no neighbour yet counts as having one contact of the particle model, so
   // that a free particle cannot make the timestep infinite.
@@ -413,8 +435,24 @@ void World::compute_timestep() {
     if (!std::isfinite(dt))
       throw SimulationError(fmt::format("step {}: no contact, wall or bond sets a timestep; give a fixed timestep",
                                         steps_));
-    dt_ = settings_.timestep_safety * dt;
+    dt_ = settings_.timestep_safety * dashpot_step_factor() * dt;
   }
+}
+
+bool World::rolls() const {
+  if (contact_.rolling_friction > 0.0) return true;
+  return std::any_of(walls_.begin(), walls_.end(), [](const Wall& w) { return w.model.rolling_friction > 0.0; });
+}
+
+double World::dashpot_step_factor() const {
+  // Central differences with a dashpot on the half-step velocity are stable for
+  // ω Δt < 2 (sqrt(1 + β²) − β), against 2 undamped (Belytschko, Liu & Moran 2000, "Nonlinear
+  // Finite Elements", §6.3): the step shrinks by that factor for the largest dashpot fraction β
+  // in the world. Measured: a bonded block with contact and bond dashpots β = 0.36 ran unstable at
+  // safety 0.8 (its dashpots "dissipated" 97 J/m from 0.009 J/m of strain) and is stable at 0.8 × 0.70.
+  double beta = std::max({contact_.normal_damping_ratio, contact_.shear_damping_ratio, settings_.bond_damping_ratio});
+  for (const Wall& w : walls_) beta = std::max({beta, w.model.normal_damping_ratio, w.model.shear_damping_ratio});
+  return beta > 0.0 ? std::sqrt(1.0 + beta * beta) - beta : 1.0;
 }
 
 }  // namespace drillsim::dem

@@ -1,9 +1,10 @@
 // The model's debris (loose grains of the material, no bonds) stands at an angle of repose, and
 // rolling resistance (rolling_resistance.hpp) steepens it: free disks roll and spread, angular
 // fragments do not (issue #12 item 2). A square column of 400 grains slumps behind a dam drawn back
-// at 0.1 m/s (cutter_dem/debris/repose_pile.hpp). Measured (seed 1, μ 0.5): μ_r 0 → 12.5°, 0.1 →
-// 16.7°, 0.3 → 17.8° (seed 2: 19.5°), 0.6 → 15.6°; with μ 0.8 and μ_r 0.3, 19.1°: above μ_r ≈ 0.1 the
-// 2D disk pile is limited by the packing, not by rolling (docs/cutting.md, "Debris").
+// at 0.1 m/s (cutter_dem/debris/repose_pile.hpp). Measured (seed 1, μ 0.5, rolling spring of
+// rolling_resistance.hpp): μ_r 0 → 12.4°, 0.3 → 17.0°. (With the first, stateless form of the
+// law: 0.1 → 16.7°, 0.3 → 17.8°, seed 2 19.5°, 0.6 → 15.6°; μ 0.8 and μ_r 0.3, 19.1°.) Above μ_r ≈
+// 0.1 the 2D disk pile is limited by the packing, not by rolling (docs/cutting.md, "Debris").
 #include <gtest/gtest.h>
 
 #include <cmath>

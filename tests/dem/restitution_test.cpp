@@ -53,13 +53,13 @@ double measured_restitution(double beta) {
 }  // namespace
 
 TEST(Restitution, HeadOnCollisionPartsAtTheRestitutionTheDashpotWasSetFor) {
-  // The clamped law's e(β) against the engine's collision (Δt = 0.05 of critical): within 1 % for
-  // e >= 0.5, 4 % below (measured 0.8995, 0.6981, 0.4962, 0.2940, 0.1933 for 0.9 ... 0.2: the
-  // central-difference scheme lags the dashpot by half a step, which counts as β grows).
+  // The clamped law's e(β) against the engine's collision (Δt = 0.05 of critical, times the
+  // dashpots' stability factor): within 2 % (measured 0.9010, 0.6983, 0.4939, 0.3003, 0.1992 for
+  // 0.9 ... 0.2: the central-difference scheme lags the dashpot by half a step).
   for (double e : {0.9, 0.7, 0.5, 0.3, 0.2}) {
     const double got = measured_restitution(damping_ratio_for_restitution(e));
     std::printf("e set %.2f (beta %.4f), measured %.4f\n", e, damping_ratio_for_restitution(e), got);
-    EXPECT_NEAR(got, e, (e >= 0.5 ? 0.01 : 0.04) * e) << e;
+    EXPECT_NEAR(got, e, 0.02 * e) << e;
   }
 }
 

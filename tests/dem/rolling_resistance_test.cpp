@@ -1,5 +1,5 @@
 // The rolling-resistance law (rolling_resistance.hpp) alone, and in the engine: a disk rolling on
-// a floor is stopped by it, and a touching pair turning as one rigid body feels none.
+// a floor is stopped by it at the rate its cap sets, and a pair turning as one rigid body feels none.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,20 +9,24 @@
 
 using namespace drillsim::dem;
 
-TEST(RollingResistance, MomentOpposesTheRelativeRotationUpToItsCapAndDissipates) {
-  const double fn = 1000.0, mu_r = 0.2, rr = 1e-3, inertia = 1e-6, dt = 1e-6;
-  const RollingResponse fast = rolling_resistance(50.0, fn, mu_r, rr, inertia, dt);  // capped by μ_r R_r F_n
-  EXPECT_DOUBLE_EQ(fast.moment, -mu_r * rr * fn);
-  EXPECT_GT(fast.energy, 0.0);
-  EXPECT_DOUBLE_EQ(fast.energy, mu_r * rr * fn * 50.0 * dt);
-  const RollingResponse back = rolling_resistance(-50.0, fn, mu_r, rr, inertia, dt);
-  EXPECT_DOUBLE_EQ(back.moment, -fast.moment);
-  // slow: the moment that stops the relative rotation within the step, no more (no reversal)
-  const RollingResponse slow = rolling_resistance(1e-3, fn, mu_r, rr, inertia, dt);
-  EXPECT_DOUBLE_EQ(slow.moment, -inertia * 1e-3 / dt);
-  EXPECT_LE(std::fabs(slow.moment), mu_r * rr * fn);
-  EXPECT_EQ(rolling_resistance(0.0, fn, mu_r, rr, inertia, dt).moment, 0.0);
-  EXPECT_EQ(rolling_resistance(5.0, 0.0, mu_r, rr, inertia, dt).moment, 0.0);  // no load, no resistance
+TEST(RollingResistance, SpringResistsTheRelativeRotationUpToItsCapThenSlipsAndDissipates) {
+  const double kn = 1e8, mu_r = 0.2, rr = 1e-3, fn = 1000.0, dt = 1e-6;
+  const double kr = rolling_stiffness(kn, mu_r, rr), cap = mu_r * rr * fn;
+  EXPECT_DOUBLE_EQ(kr, 2.25 * kn * mu_r * mu_r * rr * rr);  // Ai et al. 2011, eq. 16
+  // elastic: M ← M − k_r ω Δt, no slip
+  const RollingResponse a = rolling_resistance(1.0, fn, 0.0, mu_r, rr, kr, dt);
+  EXPECT_DOUBLE_EQ(a.moment, -kr * 1.0 * dt);
+  EXPECT_EQ(a.slip, 0.0);
+  const RollingResponse back = rolling_resistance(-1.0, fn, a.moment, mu_r, rr, kr, dt);
+  EXPECT_NEAR(back.moment, 0.0, 1e-18);  // a reversed rotation unloads the spring: no reversal chatter
+  // plastic: capped at μ_r R_r F_n, the excess dissipated as (|M_trial| − |M|)|M|/k_r
+  const double big = 10.0 * cap / (kr * dt);
+  const RollingResponse slip = rolling_resistance(big, fn, 0.0, mu_r, rr, kr, dt);
+  EXPECT_DOUBLE_EQ(slip.moment, -cap);
+  EXPECT_NEAR(slip.slip, (kr * big * dt - cap) * cap / kr, 1e-12 * slip.slip);
+  EXPECT_GT(slip.slip, 0.0);
+  EXPECT_EQ(rolling_resistance(5.0, 0.0, 0.0, mu_r, rr, kr, dt).moment, 0.0);  // no load, no resistance
+  EXPECT_DOUBLE_EQ(rolling_strain_energy(cap, kr), 0.5 * cap * cap / kr);
 }
 
 namespace {
@@ -49,7 +53,7 @@ World disk_on_floor(double rolling_friction) {
 
 TEST(RollingResistance, DiskRollingOnAFloorStopsWithItAndRollsOnWithout) {
   World free_disk = disk_on_floor(0.0), resisted = disk_on_floor(0.3);
-  free_disk.run(3000);  // 0.19 s: the resisted disk is slowed, not yet stopped
+  free_disk.run(3000);  // 0.14 s: the resisted disk is slowed, not yet stopped
   resisted.run(3000);
   std::printf("after %.3g s: free disk v = %.4g m/s, resisted v = %.4g m/s\n", free_disk.time(),
               free_disk.particles().vx[0], resisted.particles().vx[0]);
@@ -57,7 +61,7 @@ TEST(RollingResistance, DiskRollingOnAFloorStopsWithItAndRollsOnWithout) {
   // decelerated by about μ_r R_r F_n / (I + m R²) · R = μ_r g · (R_r/R) / 1.5 (R_r = R on a wall)
   const double t = resisted.time(), expected = std::max(0.0, 0.5 - 0.3 * 9.81 / 1.5 * t);
   EXPECT_GT(expected, 0.05);
-  EXPECT_NEAR(resisted.particles().vx[0], expected, 0.01);  // measured 0.1215 against 0.121
+  EXPECT_NEAR(resisted.particles().vx[0], expected, 0.01);  // measured 0.2181 against 0.2175
   EXPECT_LT(resisted.particles().vx[0], 0.5 - 0.1);
 }
 
