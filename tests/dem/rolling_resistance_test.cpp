@@ -82,3 +82,20 @@ TEST(RollingResistance, PairTurningAsOneRigidBodyFeelsNoRollingMoment) {
   EXPECT_DOUBLE_EQ(w.particles().omega[w.index_of(0)], 40.0);
   EXPECT_DOUBLE_EQ(w.particles().omega[w.index_of(1)], 40.0);
 }
+
+TEST(RollingResistance, MomentIsContactStateThatSurvivesRebuilds) {
+  // A rolling disk decelerating on a floor, against a disk it leans on: with a neighbour-list
+  // rebuild forced every 7 steps the trajectory is the same bits as without (the moments are
+  // carried by pair key); were the moment dropped at a rebuild the disk would roll on faster.
+  auto run = [](bool rebuild) {
+    World w = disk_on_floor(0.3);
+    w.settings().fixed_timestep = 2e-5;  // a rebuild must not change the step (it recomputes the automatic one)
+    w.add_particle(2e-3 - 1e-6, 1e-3 - 1e-7, 1e-3, 2600.0);
+    for (int k = 0; k < 2000; ++k) {
+      if (rebuild && k % 7 == 0) w.request_rebuild();
+      w.step();
+    }
+    return w.state_hash();
+  };
+  EXPECT_EQ(run(true), run(false));
+}
