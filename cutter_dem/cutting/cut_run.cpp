@@ -205,7 +205,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   };
 
   // Bookkeeping shared by both phases.
-  double work_h = 0.0, work_v = 0.0, damper_work = 0.0;
+  double work_h = 0.0, work_v = 0.0;
   double particle_steps = 0.0;
   long steps = 0;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -215,9 +215,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     if (scratch) force = 0.0, damped = false;  // held at its depth: no load, no settling
     double fy = -force + pc_y;
     if (damped) {
-      const double d = local_damping_force(body->force_y + fy, body->vy, s.settle_damping);
-      fy += d;
-      damper_work += d * body->vy * w.timestep();
+      fy += local_damping_force(body->force_y + fy, body->vy, s.settle_damping);
     } else {
       fy -= s.vertical_damping * body->vy;  // the drillstring's axial impedance (cut_setup.hpp)
     }
@@ -341,9 +339,7 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     t0 = w.time();
     res.cut_start_world_time_s = t0;
     prev_depth = depth_of(cutter_tip(w, cutter));
-    const double work_h0 = work_h, work_v0 = work_v;
-    work_h = work_v = 0.0;
-    (void)work_h0; (void)work_v0;
+    work_h = work_v = 0.0;  // ME counts from the start of the cut
     sample(0.0);
     next_sample = s.output_interval;
     long last_progress = 0;
@@ -421,7 +417,6 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     throw;
   }
   finish(stop);
-  (void)damper_work;
   return res;
 }
 
