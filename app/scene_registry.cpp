@@ -17,6 +17,7 @@ const std::map<std::string, SceneFactory>& registry() {
       {"synthetic_table", make_synthetic_table_scene},
       {"cut", make_cut_scene},
       {"table", make_table_scene},
+      {"scratch", make_scratch_scene},
   };
   return r;
 }

@@ -22,6 +22,11 @@ void Summary::set(const std::string& key, double value) {
     j_[key] = nullptr;
   }
 }
+void Summary::set(const std::string& key, const std::vector<double>& values) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (double v : values) a.push_back(std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr));
+  j_[key] = a;
+}
 void Summary::set(const std::string& key, std::int64_t value) { j_[key] = value; }
 void Summary::set(const std::string& key, bool value) { j_[key] = value; }
 void Summary::set(const std::string& key, const std::string& value) { j_[key] = value; }

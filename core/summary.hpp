@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,8 @@ class Summary {
   void set(const std::string& key, bool value);
   void set(const std::string& key, const std::string& value);
   void set(const std::string& key, const char* value) { set(key, std::string(value)); }
+  /// A list of numbers (one per case of a sweep); values that are not finite are written as null.
+  void set(const std::string& key, const std::vector<double>& values);
   bool has(const std::string& key) const { return j_.contains(key); }
   double number(const std::string& key) const;
   const nlohmann::ordered_json& json() const { return j_; }

@@ -13,4 +13,5 @@ std::unique_ptr<Scene> make_bit_scene(const Config& root);
 std::unique_ptr<Scene> make_synthetic_table_scene(const Config& root);
 std::unique_ptr<Scene> make_cut_scene(const Config& root);
 std::unique_ptr<Scene> make_table_scene(const Config& root);
+std::unique_ptr<Scene> make_scratch_scene(const Config& root);
 }  // namespace drillsim::app

@@ -39,7 +39,7 @@ CutterGeometry read_cutter(const Config& c) {
   return g;
 }
 
-CutSetup read_cut_setup(const Config& root) {
+CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
   CutSetup s;
   const std::string fidelity = root.string("fidelity", "default", {"coarse", "default", "fine"});
   const CutPreset pre = preset_of(fidelity);
@@ -60,13 +60,21 @@ CutSetup read_cut_setup(const Config& root) {
   const Config ld = root.child("loading");
   // control: force (the force is given, the depth is the output) or depth (a scratch: the depth of
   // cut is given, the forces are the output). Each reads only its own key; the other is an error.
-  s.control = ld.string("control", "force", {"force", "depth"}) == "depth" ? CutControl::Depth : CutControl::Force;
-  if (s.control == CutControl::Force) {
+  if (options.depth_set_by_caller) {
+    for (const char* key : {"control", "depth", "force"})
+      if (ld.has(key)) ld.fail(key, "the scratch sweep sets the control and the depth of every case (from `depths`); "
+                                    "remove this key");
+    s.control = CutControl::Depth;
+    s.depth_of_cut = s.material.radius_min;  // a placeholder, replaced per case
+    s.force = TimeProfile::constant(1.0);    // unused by a scratch
+  } else if (ld.string("control", "force", {"force", "depth"}) == "force") {
+    s.control = CutControl::Force;
     if (ld.has("depth")) ld.fail("depth", "a depth of cut is for control: depth; this cut is force-controlled (give "
                                           "loading.control: depth, or remove loading.depth)");
     s.force = read_time_profile(ld, "force", Quantity::ForcePerLength, std::nullopt, Bounds::non_negative());
     if (s.force.upper_bound() <= 0) ld.fail("force", "the vertical force must be positive");
   } else {
+    s.control = CutControl::Depth;
     if (ld.has("force")) ld.fail("force", "both force and depth control set: a scratch (control: depth) holds the "
                                           "cutter at loading.depth; remove loading.force");
     s.depth_of_cut = ld.quantity("depth", Quantity::Length, std::nullopt, Bounds::positive());

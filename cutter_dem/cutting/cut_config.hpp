@@ -6,7 +6,15 @@
 
 namespace drillsim::dem::cutting {
 
-CutSetup read_cut_setup(const Config& root);
+/// How the caller uses the cut it reads.
+struct CutReadOptions {
+  // A scratch sweep (cutter_dem/scratch/) sets the control and the depth of each case itself: the
+  // cut is read as a scratch (control: depth) with a placeholder depth of R_min, and
+  // loading.control, loading.depth and loading.force are refused, naming the key.
+  bool depth_set_by_caller = false;
+};
+
+CutSetup read_cut_setup(const Config& root, const CutReadOptions& options = {});
 
 /// Reads a cutter map (configs/cutters/*.yaml).
 CutterGeometry read_cutter(const Config& c);
