@@ -42,6 +42,11 @@ def main(run_dir):
         dd = np.geomspace(d_t * 1e3, d[ok].max(), 20)
         a0.plot(dd, 0.75 * eps_d / 1e6 * (dd / (d_t * 1e3)) ** -0.5, color="tab:red", lw=0.8, alpha=0.6,
                 label="d^(-1/2)")
+    dmin = s.get("analysis_min_depth_m")
+    if dmin:
+        for ax in (a0, a1):
+            ax.axvspan(d.min() / 1.2, dmin * 1e3, color="grey", alpha=0.12, lw=0)
+        a0.text(dmin * 1e3, a0.get_ylim()[0], " not analysed  ", ha="right", va="bottom", fontsize=7, color="grey")
     a0.set_yscale("log")
     a0.set_ylabel("specific energy eps = F_h/(w d) (MPa)")
     a0.legend(fontsize=8)

@@ -1,7 +1,8 @@
 // scene: scratch — a tiny sweep (2 depths) writes scratch_sweep.csv with its columns and one row
 // per depth, results.h5, and a summary with the analysis keys, ε > 0 and finite at both depths; a
 // depth deeper than the cutter's face, an empty depths list and a range with min > max are refused
-// (exit 2) naming `depths` before any work starts. The shipped scratch scene validates.
+// (exit 2) naming `depths` before any work starts; the sweep is the same with 1 and 2 threads. The
+// shipped scratch scene validates.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -64,6 +65,23 @@ TEST(ScratchScene, TinySweepWritesOneRowPerDepthAndTheAnalysis) {
   EXPECT_GT(s.at("ductile_specific_energy_Pa").get<double>(), 0.0);
   EXPECT_EQ(s.at("cases_depth_m").size(), 2u);
   fs::remove_all(out);
+}
+
+TEST(ScratchScene, SameSweepWithOneAndTwoThreads) {
+  // Each case is independent and deterministic: the CSV is the same bit for bit with 1 and 2 threads.
+  std::vector<std::vector<std::string>> csv;
+  for (int threads : {1, 2}) {
+    const fs::path out = fs::temp_directory_path() /
+                         ("drillsim_scratch_threads_" + std::to_string(::getpid()) + "_" + std::to_string(threads));
+    fs::remove_all(out);
+    const auto r = run_drillsim("run " + kTiny + " --quiet --no-plots --threads " + std::to_string(threads) +
+                                " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    csv.push_back(lines_of(out / "scratch_sweep.csv"));
+    fs::remove_all(out);
+  }
+  ASSERT_EQ(csv[0].size(), 3u);
+  EXPECT_EQ(csv[0], csv[1]);
 }
 
 TEST(ScratchScene, BadDepthsAreRefusedNamingTheKey) {
