@@ -45,11 +45,11 @@ def main(run_dir):
     dmin = s.get("analysis_min_depth_m")
     if dmin:
         for ax in (a0, a1):
-            ax.axvspan(d.min() / 1.2, dmin * 1e3, color="grey", alpha=0.12, lw=0)
-        a0.text(dmin * 1e3, a0.get_ylim()[0], " not analysed  ", ha="right", va="bottom", fontsize=7, color="grey")
+            ax.axvspan(d.min() / 1.2, dmin * 1e3, color="grey", alpha=0.12, lw=0,
+                       label="not analysed (d < {:g} mm)".format(dmin * 1e3))
     a0.set_yscale("log")
     a0.set_ylabel("specific energy eps = F_h/(w d) (MPa)")
-    a0.legend(fontsize=8)
+    a0.legend(fontsize=7)
     zd = s.get("ductile_drag_ratio")
     if zd:
         a1.axhline(zd, color="grey", ls="--", lw=1, label="ductile {:.2f}".format(zd))
