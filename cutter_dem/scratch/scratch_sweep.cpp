@@ -78,6 +78,18 @@ std::vector<ScratchCase> run_scratch_sweep(const ScratchSweepSetup& s, int threa
   std::exception_ptr fatal;
   std::mutex mutex;
   omp_set_max_active_levels(1);  // each cut runs single-threaded inside its case
+  // Depths up to D_min / depth_factor share one specimen: make each distinct one once, first, so two
+  // threads never make the same specimen at the same time.
+  std::vector<GenesisRecipe> recipes;
+  std::vector<std::string> seen;
+  for (double d : s.depths) {
+    const GenesisRecipe r = cutting::specimen_recipe(scratch_case(s, d));
+    if (std::find(seen.begin(), seen.end(), r.text()) != seen.end()) continue;
+    seen.push_back(r.text());
+    recipes.push_back(r);
+  }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, threads))
+  for (std::size_t k = 0; k < recipes.size(); ++k) cached_specimen(recipes[k]);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, threads))
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = n - 1 - k;  // deepest (largest specimen) first, so a big case does not come last

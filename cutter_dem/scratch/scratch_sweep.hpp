@@ -13,7 +13,8 @@
 // The stop rule is the cut length (no duration limit); no snapshots. Each case costs about
 // (particles in L × D) × (L_cut / V) / Δt particle-steps: bounded by the deepest depth.
 //
-// The cases run one per thread (OpenMP, dynamic schedule, deepest first), each cut single-threaded;
+// The distinct specimens are made (or read from the cache) first, one per thread; then the cases run
+// one per thread (OpenMP, dynamic schedule, deepest first), each cut single-threaded;
 // each case depends only on its own setup (same material seed for all), so the results do not
 // depend on the thread count. A case that throws SimulationError is recorded (ok = false, its
 // reason, NaN figures) and the sweep goes on; any other exception stops it.
