@@ -17,9 +17,13 @@ class CutScene : public Scene {
  public:
   CutScene(dem::cutting::CutSetup s, std::string yaml) : s_(std::move(s)), yaml_(std::move(yaml)) {}
   std::string describe() const override {
-    return fmt::format("cut of {} (R_min {:.3g} mm, {:.0f} x {:.0f} mm): force {}, speed {}, pressure {}, {}",
-                       s_.material.name, s_.material.radius_min * 1e3, s_.specimen.length * 1e3,
-                       s_.specimen.depth * 1e3, s_.force.describe(), s_.speed.describe(), s_.pressure.describe(),
+    const bool scratch = s_.control == dem::cutting::CutControl::Depth;
+    return fmt::format("{} of {} (R_min {:.3g} mm, {:.0f} x {:.0f} mm): {}, speed {}, pressure {}, {}",
+                       scratch ? "scratch" : "cut", s_.material.name, s_.material.radius_min * 1e3,
+                       s_.specimen.length * 1e3, s_.specimen.depth * 1e3,
+                       scratch ? fmt::format("depth of cut {:g} mm", 1e3 * s_.depth_of_cut)
+                               : "force " + s_.force.describe(),
+                       s_.speed.describe(), s_.pressure.describe(),
                        s_.stop.duration > 0 ? fmt::format("{:g} s", s_.stop.duration)
                                             : fmt::format("{:g} m", s_.stop.cut_length));
   }

@@ -111,7 +111,7 @@ TEST(CutScene, ScratchControlIsCheckedNamingTheKey) {
 TEST(CutScene, ShippedCutScenesValidate) {
   const std::string src = DRILLSIM_SOURCE_DIR;
   for (const char* s : {"cut_carthage", "cut_carthage_bhp20", "cut_carthage_vard300", "cut_profile_csv",
-                        "cut_carthage_moving_rock"}) {
+                        "cut_carthage_moving_rock", "scratch_carthage_3mm"}) {
     const auto r = drillsim::testing::run_drillsim("validate " + src + "/configs/scenes/" + s + ".yaml");
     EXPECT_EQ(r.exit_code, 0) << s << ": " << r.output;
   }
