@@ -152,7 +152,18 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("energy_input_J_per_m", r.energy_total_input_J_per_m);
   sm.set("energy_residual_J_per_m", r.energy_total_residual_J_per_m);
   sm.set("energy_residual_fraction", f.energy_residual_fraction);
-  // Where the input went by the end of the run (as bench/cutting/grain_size_study.py reads results.h5).
+  // Where the input went by the end of the run: input = kinetic + strain + friction + damping + bonds
+  // + removed − residual (the account of cut_run.cpp; the pressure's work is part of the input).
+  if (const CutSeries& S = r.series; S.size() > 0) {
+    sm.set("energy_pressure_J_per_m", S.energy_pressure_J_per_m.back());
+    sm.set("energy_kinetic_J_per_m", S.energy_kinetic_J_per_m.back());
+    sm.set("energy_strain_J_per_m", S.energy_strain_J_per_m.back());
+    sm.set("energy_friction_J_per_m", S.energy_friction_J_per_m.back());
+    sm.set("energy_damping_J_per_m", S.energy_damping_J_per_m.back());
+    sm.set("energy_bonds_J_per_m", S.energy_bonds_J_per_m.back());
+    sm.set("energy_removed_J_per_m", S.energy_removed_J_per_m.back());
+  }
+  // Their shares (as bench/cutting/grain_size_study.py reads results.h5).
   if (const CutSeries& S = r.series; S.size() > 0 && S.energy_input_J_per_m.back() != 0) {
     const double in = S.energy_input_J_per_m.back();
     sm.set("energy_damping_share", S.energy_damping_J_per_m.back() / in);

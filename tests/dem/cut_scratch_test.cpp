@@ -7,7 +7,9 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/summary.hpp"
 #include "cut_test_util.hpp"
+#include "cutter_dem/cutting/cut_output.hpp"
 
 namespace drillsim::dem::cutting {
 
@@ -51,6 +53,30 @@ TEST(CutScratch, DepthOfCutOutsideTheSpecimenOrTheFaceIsRefused) {
   EXPECT_THROW(bladeless.validate(), InputError);
   bladeless.depth_of_cut = 0.005;
   EXPECT_NO_THROW(bladeless.validate());
+}
+
+}  // namespace drillsim::dem::cutting
+
+namespace drillsim::dem::cutting {
+
+TEST(CutSummary, EnergyPartsWithTheResidualSumToTheInput) {
+  // Every cut's summary splits the input into its parts (issue #12 item 9): a small scratch.
+  CutSetup s = test_cuts::small_cut(1.0, 0.004);
+  s.control = CutControl::Depth;
+  s.depth_of_cut = 2e-3;
+  const CutResult r = run_cut(s);
+  Summary sm;
+  fill_cut_summary(sm, s, r);
+  double parts = 0;
+  for (const char* k : {"energy_kinetic_J_per_m", "energy_strain_J_per_m", "energy_friction_J_per_m",
+                        "energy_damping_J_per_m", "energy_bonds_J_per_m", "energy_removed_J_per_m"}) {
+    ASSERT_TRUE(sm.has(k)) << k;
+    parts += sm.number(k);
+  }
+  const double input = sm.number("energy_input_J_per_m");
+  EXPECT_GT(input, 0.0);
+  EXPECT_NEAR(parts - sm.number("energy_residual_J_per_m"), input, 1e-9 * input);
+  EXPECT_LT(std::fabs(sm.number("energy_residual_J_per_m")), 0.02 * input);
 }
 
 }  // namespace drillsim::dem::cutting
