@@ -152,7 +152,7 @@ class World {
   // One step's work after the rebuild check: phases run by every thread of the team (or by the
   // calling thread alone), then the serial sums.
   void force_phase(const Team& team);
-  template <bool kTrack> void forces_kernel(const Team& team);
+  template <bool kTrack, bool kRoll> void forces_kernel(const Team& team);
   bool corner_belongs_elsewhere(const Wall& w, double s, double px, double py) const;
   void motion_phase(const Team& team);
   template <bool kDamping, bool kTrack> void motion_kernel(const Team& team);

@@ -80,8 +80,9 @@ inline ContactCoefficients cached_coefficients(const Particles& P, std::uint32_t
   return c;
 }
 
-/// Force of a pair that touches (d² < (R_i + R_j)², decided by the caller); `roll` is its rolling
-/// moment state (nullptr when the model does not roll).
+/// Force of a pair that touches (d² < (R_i + R_j)², decided by the caller); with kRoll, `roll` is its
+/// rolling moment state.
+template <bool kRoll>
 inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_t j, double& shear, double* roll,
                                const PairCoefficients& pc, const ContactModel& m, double dt) {
   const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], d2 = dx * dx + dy * dy;
@@ -101,7 +102,7 @@ inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_
   shear = r.shear_spring;
   PairForce f{-r.normal * nx + r.shear * tx, -r.normal * ny + r.shear * ty, ri * r.shear, rj * r.shear,
               r.slip_energy, r.dashpot_energy};
-  if (roll)
+  if constexpr (kRoll)
     add_rolling(P.omega[i] - P.omega[j], pc.kn, pc.kn * (rs - d), ri * rj / rs, m, dt, *roll, f.ti, f.tj, f.slip);
   return f;
 }
@@ -147,19 +148,21 @@ inline double released_energy(const Particles& P, std::uint32_t i, std::uint32_t
 /// separate pass, because whether a pair touches is a branch that the law itself would mispredict
 /// a third of the time. Pairs that just separated (not touching, shear state left) are listed from
 /// the other end, touching[end-begin-1] downwards, with no branch either, then drop their state.
-template <bool kTrack>
+template <bool kTrack, bool kRoll>
 inline std::size_t find_touching(const Particles& P, const std::vector<std::uint32_t>& pi,
-                                 const std::vector<std::uint32_t>& pj, std::vector<double>& pshear, double* proll,
-                                 const std::vector<PairCoefficients>& pcoef, std::size_t begin, std::size_t end,
-                                 std::uint32_t* touching, const ContactModel& m, double dt, double* slip) {
+                                      const std::vector<std::uint32_t>& pj, std::vector<double>& pshear, double* proll,
+                                      const std::vector<PairCoefficients>& pcoef, std::size_t begin, std::size_t end,
+                                      std::uint32_t* touching, const ContactModel& m, double dt, double* slip) {
   std::size_t n = 0, released = 0;
   std::uint32_t* const last = touching + (end - begin) - 1;
   for (std::size_t q = begin; q < end; ++q) {
     const std::uint32_t i = pi[q], j = pj[q];
     const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], rs = P.radius[i] + P.radius[j];
     const std::size_t touch = dx * dx + dy * dy < rs * rs;
-    const bool state = pshear[q] != 0.0 || (proll && proll[q] != 0.0);
-    const std::size_t release = (touch ^ 1u) & static_cast<std::size_t>(state);
+    // Branch-free (whether a pair holds state is unpredictable).
+    std::size_t state = static_cast<std::size_t>(pshear[q] != 0.0);
+    if constexpr (kRoll) state |= static_cast<std::size_t>(proll[q] != 0.0);
+    const std::size_t release = (touch ^ 1u) & state;
     touching[n] = static_cast<std::uint32_t>(q);
     n += touch;
     *(last - released) = static_cast<std::uint32_t>(q);  // n + released <= end - begin: no overlap
@@ -169,7 +172,7 @@ inline std::size_t find_touching(const Particles& P, const std::vector<std::uint
     const std::uint32_t q = *(last - r);
     if constexpr (kTrack) *slip += released_energy(P, pi[q], pj[q], pshear[q], m, dt);
     pshear[q] = 0.0;
-    if (proll) {
+    if constexpr (kRoll) {
       const double ri = P.radius[pi[q]], rj = P.radius[pj[q]];
       if constexpr (kTrack) *slip += released_rolling(proll[q], pcoef[q].kn, m.rolling_friction, ri * rj / (ri + rj));
       proll[q] = 0.0;
@@ -177,6 +180,7 @@ inline std::size_t find_touching(const Particles& P, const std::vector<std::uint
   }
   return n;
 }
+
 
 }  // namespace
 
@@ -202,7 +206,7 @@ void World::compute_pair_coefficients() {
 // bonds, walls (gathered in the motion phase) — in pair order within each group.
 // Work units, each run by one thread: the blocks, then chunks of kListChunk cross pairs, cross
 // bonds and wall candidates. Their partial sums are added in unit order by finish_step().
-template <bool kTrack>
+template <bool kTrack, bool kRoll>
 void World::forces_kernel(const Team& team) {
   const std::size_t nblock = block_start_.size() - 1;
   const std::size_t ncross = pi_.size() - cross_pair_start_, ncc = chunk_count(ncross, kListChunk);
@@ -212,8 +216,9 @@ void World::forces_kernel(const Team& team) {
   const double dt = dt_, gx = settings_.gravity_x, gy = settings_.gravity_y;
   const double bond_beta = settings_.bond_damping_ratio;
   // Rolling moments (rolling_resistance.hpp): arrays sized at the rebuild when anything rolls.
-  double* const proll = proll_.empty() ? nullptr : proll_.data();
-  double* const broll = broll_.empty() ? nullptr : broll_.data();
+  // (kRoll: the arrays are sized; the two kernels keep the per-pair loops of a non-rolling world as they were.)
+  double* const proll = kRoll ? proll_.data() : nullptr;
+  double* const broll = kRoll ? broll_.data() : nullptr;
   Particles& P = p_;
   std::vector<PendingCrack>& cracks = pending_cracks_[static_cast<std::size_t>(team.id)];
 
@@ -234,7 +239,7 @@ void World::forces_kernel(const Team& team) {
       if constexpr (kTrack) slip += released_energy(P, i, j, bshear_[b], m, dt);
       bshear_[b] = 0.0;
     }
-    if (broll && !touching && broll[b] != 0.0) {  // and its rolling spring
+    if (kRoll && !touching && broll[b] != 0.0) {  // and its rolling spring
       if constexpr (kTrack) slip += released_rolling(broll[b], bcoef_[b].kn, m.rolling_friction, ri * rj / rs);
       broll[b] = 0.0;
     }
@@ -255,7 +260,7 @@ void World::forces_kernel(const Team& team) {
       normal = r.normal;
       shear = r.shear;
       if constexpr (kTrack) { slip += r.slip_energy; dash += r.dashpot_energy; }
-      if (broll) {
+      if constexpr (kRoll) {
         double unused = 0.0, e = 0.0;
         add_rolling(P.omega[i] - P.omega[j], bcoef_[b].kn, bcoef_[b].kn * (rs - d), ri * rj / rs, m, dt, broll[b], roll,
                     unused, e);
@@ -304,7 +309,7 @@ void World::forces_kernel(const Team& team) {
     }
     double slip = 0.0, dash = 0.0;
     std::uint32_t* touching = touch_list_.data() + block_pair_start_[blk];
-    const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, proll, pcoef_, block_pair_start_[blk],
+    const std::size_t nt = find_touching<kTrack, kRoll>(P, pi_, pj_, pshear_, proll, pcoef_, block_pair_start_[blk],
                                                  block_pair_start_[blk + 1], touching, m, dt, &slip);
     // Pairs come sorted by i (and j > i): i's own pairs are one run, after every pair in which it
     // is j, so its sums are kept in registers over the run — the same additions in the same order.
@@ -318,7 +323,7 @@ void World::forces_kernel(const Team& team) {
         cur = i; open = true;
         ax = P.fx[i]; ay = P.fy[i]; at = P.torque[i];
       }
-      const PairForce f = contact_force(P, i, j, pshear_[q], proll ? proll + q : nullptr, pcoef_[q], m, dt);
+      const PairForce f = contact_force<kRoll>(P, i, j, pshear_[q], kRoll ? proll + q : nullptr, pcoef_[q], m, dt);
       ax += f.fx; ay += f.fy; at += f.ti;
       P.fx[j] -= f.fx; P.fy[j] -= f.fy; P.torque[j] += f.tj;
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
@@ -346,11 +351,11 @@ void World::forces_kernel(const Team& team) {
       pfx_[c] = pfy_[c] = pti_[c] = ptj_[c] = 0.0;
     }
     std::uint32_t* touching = touch_list_.data() + begin;
-    const std::size_t nt = find_touching<kTrack>(P, pi_, pj_, pshear_, proll, pcoef_, begin, end, touching, m, dt, &slip);
+    const std::size_t nt = find_touching<kTrack, kRoll>(P, pi_, pj_, pshear_, proll, pcoef_, begin, end, touching, m, dt, &slip);
     for (std::size_t t = 0; t < nt; ++t) {
       const std::uint32_t q = touching[t];
       const std::size_t c = q - cross_pair_start_;
-      const PairForce f = contact_force(P, pi_[q], pj_[q], pshear_[q], proll ? proll + q : nullptr, pcoef_[q], m, dt);
+      const PairForce f = contact_force<kRoll>(P, pi_[q], pj_[q], pshear_[q], kRoll ? proll + q : nullptr, pcoef_[q], m, dt);
       pfx_[c] = f.fx; pfy_[c] = f.fy; pti_[c] = f.ti; ptj_[c] = f.tj;
       if constexpr (kTrack) { slip += f.slip; dash += f.dashpot; }
     }
@@ -418,8 +423,9 @@ void World::forces_kernel(const Team& team) {
 }
 
 void World::force_phase(const Team& team) {
-  if (settings_.track_energy) forces_kernel<true>(team);
-  else forces_kernel<false>(team);
+  const bool roll = !proll_.empty() || !broll_.empty();  // sized at the rebuild when anything rolls
+  if (settings_.track_energy) roll ? forces_kernel<true, true>(team) : forces_kernel<true, false>(team);
+  else roll ? forces_kernel<false, true>(team) : forces_kernel<false, false>(team);
 }
 
 void World::record_broken_bonds() {
