@@ -297,7 +297,7 @@ void World::forces_kernel(const Team& team) {
     fy = -normal * ny + shear * ty;
     ti = ri * shear + moment;
     tj = rj * shear - moment;
-    if (roll != 0.0) { ti += roll; tj -= roll; }
+    if constexpr (kRoll) { ti += roll; tj -= roll; }
     return broke;
   };
 
