@@ -212,7 +212,10 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   auto step_once = [&](double force, double pressure, double vx, bool damped) {
     if (steps % s.pressure_update_steps == 0) update_pressure(pressure);
     body = &w.bodies()[cutter.body];
-    if (scratch) force = 0.0, damped = false;  // held at its depth: no load, no settling
+    if (scratch) {  // held at its depth: no load, no settling
+      force = 0.0;
+      damped = false;
+    }
     double fy = -force + pc_y;
     if (damped) {
       fy += local_damping_force(body->force_y + fy, body->vy, s.settle_damping);
