@@ -149,6 +149,10 @@ std::string cut_recipe(const CutSetup& s) {
                    m.radius_distribution, m.seed);
   // Rolling resistance only when set: the recipe of a cut without it is the one from before the option.
   if (m.rolling_friction > 0.0) t += fmt::format("rolling {:.17g}\n", m.rolling_friction);
+  // A broken bond's faces only when they are kept (the recipes before the option stay as they were).
+  if (m.broken_interface)
+    t += fmt::format("interface mu {:.17g} open {:.17g} slits {:.17g}\n", m.interface_friction, m.interface_opening_limit,
+                     m.slit_fraction);
   // Crushable grains only when on (the recipes before the option stay as they were).
   if (m.crushing.enabled())
     t += fmt::format("crushing {:.17g} {:.17g} {:.17g} {} {}\n", m.crushing.strength, m.crushing.weibull_modulus,

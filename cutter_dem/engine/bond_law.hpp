@@ -37,8 +37,10 @@ struct BondForces {
 enum class BondFailure { None = 0, Tensile = 1, Shear = 2 };
 
 /// A bond's state in the world: intact, broken in this step (until the step's end records the
-/// crack), or broken. One byte per bond; the byte values are part of the world's state hash.
-enum class BondState : std::uint8_t { Broken = 0, Intact = 1, BrokeTensile = 2, BrokeShear = 3 };
+/// crack), broken, or broken with its faces still carrying compression and friction
+/// (bond_interface.hpp; only when the world's BondInterfaceModel is enabled). One byte per bond;
+/// the byte values are part of the world's state hash.
+enum class BondState : std::uint8_t { Broken = 0, Intact = 1, BrokeTensile = 2, BrokeShear = 3, Interface = 4 };
 inline BondState broke_state(BondFailure f) {
   return f == BondFailure::Tensile ? BondState::BrokeTensile : BondState::BrokeShear;
 }

@@ -128,6 +128,12 @@ std::size_t World::bond_count() const {
   return n;
 }
 
+std::size_t World::interface_count() const {
+  std::size_t n = 0;
+  for (BondState s : bstate_) n += s == BondState::Interface;
+  return n;
+}
+
 std::vector<World::BondView> World::bonds() const {
   std::vector<BondView> out;
   for (std::size_t b = 0; b < bstate_.size(); ++b)
@@ -228,10 +234,12 @@ std::vector<int> World::coordination() const {
   std::vector<int> c(p_.size(), 0);
   for (std::size_t q = 0; q < pi_.size(); ++q)
     if (touching(p_, pi_[q], pj_[q])) { ++c[pi_[q]]; ++c[pj_[q]]; }
-  // A bonded pair counts once, touching or not; a pair whose bond broke since the rebuild only
-  // when it touches.
+  // A bonded pair counts once, touching or not, and so does a broken bond whose faces still mate;
+  // a pair whose bond broke since the rebuild only when it touches.
   for (std::size_t b = 0; b < bi_.size(); ++b)
-    if (bstate_[b] == BondState::Intact || touching(p_, bi_[b], bj_[b])) { ++c[bi_[b]]; ++c[bj_[b]]; }
+    if (bstate_[b] == BondState::Intact || bstate_[b] == BondState::Interface || touching(p_, bi_[b], bj_[b])) {
+      ++c[bi_[b]]; ++c[bj_[b]];
+    }
   return c;
 }
 
@@ -278,7 +286,7 @@ EnergyAccount World::energy() const {
     e.contact_strain += contact_strain_energy(overlap, wc_shear_[c], kn, kn / w.model.stiffness_ratio);
   }
   for (std::size_t b = 0; b < bstate_.size(); ++b)
-    if (bstate_[b] == BondState::Intact) e.bond_strain += bond_strain_energy(bforces_[b], bprops_[b]);
+    e.bond_strain += held_energy(bstate_[b], bforces_[b], bprops_[b]);
   return e;
 }
 

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cutter_dem/engine/bond_interface.hpp"
 #include "cutter_dem/engine/bond_law.hpp"
 #include "cutter_dem/engine/broken_bond.hpp"
 #include "cutter_dem/engine/cell_grid.hpp"
@@ -77,12 +78,23 @@ class World {
     coefficients_stale_ = true;
   }
   const ContactModel& contact_model() const { return contact_; }
+  /// What a bond leaves when it breaks (bond_interface.hpp): by default only its pair's contact.
+  void set_bond_interface(const BondInterfaceModel& m) { interface_ = m; }
+  const BondInterfaceModel& bond_interface() const { return interface_; }
+  /// Broken bonds whose faces still mate (BondState::Interface).
+  std::size_t interface_count() const;
   /// Adds a disk (density kg/m³, unit thickness); returns its id (ids are never reused).
   ParticleId add_particle(double x, double y, double radius, double density);
   std::size_t add_wall(const Wall& w);
   std::size_t add_body(const RigidBody& b);
   /// Bonds two particles (by id) with the given properties.
   void add_bond(ParticleId a, ParticleId b, const BondProperties& p);
+  /// Joins two particles by faces without a bond (a slit: bond_interface.hpp), with the bond
+  /// geometry and stiffness of p; it carries compression, bending and friction, never tension.
+  void add_interface(ParticleId a, ParticleId b, const BondProperties& p) {
+    add_bond(a, b, p);
+    bstate_.back() = BondState::Interface;
+  }
   /// Marks a particle for removal at the next rebuild (which is forced).
   void remove_particle(ParticleId id);
   /// Forces a neighbour-list rebuild before the next step (after radii or positions were changed).
@@ -185,6 +197,7 @@ class World {
 
   WorldSettings settings_;
   ContactModel contact_;
+  BondInterfaceModel interface_;
   Particles p_;
   std::vector<Wall> walls_;
   std::vector<RigidBody> bodies_;

@@ -37,7 +37,10 @@ std::size_t World::crush_grains(const GrainCrushing& c) {
   };
   for (std::size_t q = 0; q < pi_.size(); ++q) pair(pi_[q], pj_[q], 0.0);
   for (std::size_t b = 0; b < bi_.size(); ++b)
-    pair(bi_[b], bj_[b], bstate_[b] == BondState::Intact ? std::max(0.0, bforces_[b].normal) : 0.0);
+    pair(bi_[b], bj_[b],
+         bstate_[b] == BondState::Intact      ? std::max(0.0, bforces_[b].normal)
+         : bstate_[b] == BondState::Interface ? interface_load(bforces_[b].normal, bforces_[b].moment, bprops_[b]).normal
+                                              : 0.0);
   // Walls: the last step's force on the grain (it points away from the wall).
   for (std::size_t w = 0; w < wc_p_.size(); ++w) {
     if (!wc_touch_[w]) continue;

@@ -204,6 +204,7 @@ void World::forces_kernel(const Team& team) {
     const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], d2 = dx * dx + dy * dy;
     const double ri = P.radius[i], rj = P.radius[j], rs = ri + rj;
     const bool intact = bstate_[b] == BondState::Intact, touching = d2 < rs * rs;
+    const bool faces = bstate_[b] == BondState::Interface;  // broken, its faces still mate (bond_interface.hpp)
     if (!touching && bshear_[b] != 0.0) {  // the contact just ended
       if constexpr (kTrack) slip += released_energy(P, i, j, bshear_[b], m, dt);
       bshear_[b] = 0.0;
@@ -212,7 +213,7 @@ void World::forces_kernel(const Team& team) {
       if constexpr (kTrack) slip += released_rolling(broll[b], bcoef_[b].kn, m.rolling_friction, ri * rj / rs);
       broll[b] = 0.0;
     }
-    if (!intact && !touching) return 0;
+    if (!intact && !faces && !touching) return 0;
     const PairKinematics k = pair_kinematics<NormalRounding::Quotient>(
         dx, dy, d2, P.vx[j] - P.vx[i], P.vy[j] - P.vy[i], P.omega[i] * ri + P.omega[j] * rj);
     const double d = k.d, nx = k.nx, ny = k.ny, tx = k.tx, ty = k.ty, vn = k.vn, vt = k.vt;
@@ -256,6 +257,36 @@ void World::forces_kernel(const Team& team) {
         const double s = d > 0.0 ? (ri + 0.5 * (d - ri - rj)) / d : 0.0;
         cracks.push_back({b, P.x[i] + s * dx, P.y[i] + s * dy});
         broke = 1;
+      }
+    }
+    if (faces) {
+      // The bond's elastic measures go on (normal, moment); the faces carry their compressive part
+      // and a friction-capped shear spring (bond_interface.hpp).
+      const BondForces prev = bforces_[b];
+      BondForces f = update_bond(prev, bprops_[b], vn, vt, P.omega[j] - P.omega[i], dt);
+      const InterfaceLoad load = interface_load(f.normal, f.moment, bprops_[b]);
+      const InterfaceShear is = interface_shear(prev.shear, load.normal, vt, dt, bprops_[b], interface_.friction);
+      f.shear = is.shear;
+      if constexpr (kTrack) slip += is.slip_energy;
+      if (interface_opening(f.normal, f.moment, bprops_[b]) > interface_.opening_limit * bprops_[b].radius) {
+        // The faces have parted: a plain contact from now on (what the shear spring held is released).
+        if constexpr (kTrack) slip += 0.5 * f.shear * f.shear / bprops_[b].ks_area;
+        bstate_[b] = BondState::Broken;
+        bforces_[b] = {};
+      } else {
+        bforces_[b] = f;
+        normal += load.normal;
+        shear += f.shear;
+        moment = load.moment;
+        if (bond_beta > 0.0 && load.normal > 0.0) {
+          const BondDashpot dp = bond_dashpot(bprops_[b], bond_beta, 1.0 / (P.inv_mass[i] + P.inv_mass[j]),
+                                              1.0 / (P.inv_inertia[i] + P.inv_inertia[j]), vn, vt,
+                                              P.omega[j] - P.omega[i], dt);
+          normal += dp.forces.normal;
+          shear += dp.forces.shear;
+          moment += dp.forces.moment;
+          if constexpr (kTrack) dash += dp.energy;
+        }
       }
     }
     fx = -normal * nx + shear * tx;
@@ -449,10 +480,21 @@ void World::record_broken_bonds() {
     r.a = bid_a_[b];
     r.b = bid_b_[b];
     r.energy = bond_strain_energy(bforces_[b], bprops_[b]);
+    if (interface_.enabled) {
+      // The faces stay (bond_interface.hpp): the bond's elastic measures are kept, its shear is
+      // capped by the faces' friction at once, and the crack takes what the faces do not hold.
+      BondForces f = bforces_[b];
+      const InterfaceLoad load = interface_load(f.normal, f.moment, bprops_[b]);
+      f.shear = std::clamp(f.shear, -interface_.friction * load.normal, interface_.friction * load.normal);
+      r.energy -= interface_energy(f, bprops_[b]);
+      bstate_[b] = BondState::Interface;
+      bforces_[b] = f;
+    } else {
+      bstate_[b] = BondState::Broken;
+      bforces_[b] = {};
+    }
     energy_.broken_bonds += r.energy;
     broken_.push_back(r);
-    bstate_[b] = BondState::Broken;
-    bforces_[b] = {};
   }
   all.clear();
 }

@@ -121,12 +121,13 @@ void World::rebuild() {
 }
 
 void World::remove_pending_particles() {
-  // Broken bonds leave for good.
+  // Broken bonds leave for good (the bonds kept are intact, or broken with their faces still
+  // mating: bond_interface.hpp; a bond broken in the step just ended was recorded already).
   std::size_t kept = 0;
   for (std::size_t b = 0; b < bstate_.size(); ++b) {
     if (bstate_[b] == BondState::Broken) continue;
     bid_a_[kept] = bid_a_[b]; bid_b_[kept] = bid_b_[b]; bprops_[kept] = bprops_[b];
-    bforces_[kept] = bforces_[b]; bstate_[kept] = BondState::Intact; ++kept;
+    bforces_[kept] = bforces_[b]; bstate_[kept] = bstate_[b]; ++kept;
   }
   bid_a_.resize(kept); bid_b_.resize(kept); bprops_.resize(kept); bforces_.resize(kept); bstate_.resize(kept);
 
@@ -161,11 +162,11 @@ void World::remove_pending_particles() {
   kept = 0;
   for (std::size_t b = 0; b < bstate_.size(); ++b) {
     if (index_of(bid_a_[b]) < 0 || index_of(bid_b_[b]) < 0) {
-      if (!is_crushing(bid_a_[b]) && !is_crushing(bid_b_[b])) energy_.removed += bond_strain_energy(bforces_[b], bprops_[b]);
+      if (!is_crushing(bid_a_[b]) && !is_crushing(bid_b_[b])) energy_.removed += held_energy(bstate_[b], bforces_[b], bprops_[b]);
       continue;
     }
     bid_a_[kept] = bid_a_[b]; bid_b_[kept] = bid_b_[b]; bprops_[kept] = bprops_[b];
-    bforces_[kept] = bforces_[b]; bstate_[kept] = BondState::Intact; ++kept;
+    bforces_[kept] = bforces_[b]; bstate_[kept] = bstate_[b]; ++kept;
   }
   bid_a_.resize(kept); bid_b_.resize(kept); bprops_.resize(kept); bforces_.resize(kept); bstate_.resize(kept);
   p_.permute(order);

@@ -24,6 +24,15 @@ struct Material {
   double tensile_strength_mean = 91e6, tensile_strength_sd = 20e6;  // σ̄_c, Pa
   double shear_strength_mean = 91e6, shear_strength_sd = 20e6;      // τ̄_c (cohesion c̄), Pa
   double bond_friction_angle = 0.0;     // φ̄, rad
+  // What a broken bond leaves (engine/bond_interface.hpp): false, its pair's disk contact only
+  // (Potyondy & Cundall 2004; the model before 2026-12-18); true, its faces as well, carrying
+  // compression, bending and friction μ_i until they open by more than the limit × R̄.
+  bool broken_interface = false;
+  double interface_friction = 0.5;       // μ_i (default: the grains' friction)
+  double interface_opening_limit = 0.1;  // × R̄
+  // φ_S: the share of the grains' touching pairs that start as faces without a bond (slits,
+  // Potyondy 2012's slit elements): they lower the tensile strength more than the compressive.
+  double slit_fraction = 0.0;
   double radius_min = 1.4e-3;           // R_min, m
   double radius_ratio = 1.66;           // R_max/R_min
   std::string radius_distribution = "uniform";  // or "normal" (clipped to [R_min, R_max])

@@ -22,6 +22,13 @@ Material read_material(const Config& c) {
   m.shear_strength_mean = b.quantity("shear_strength_mean", Quantity::Pressure, m.shear_strength_mean, Bounds::positive());
   m.shear_strength_sd = b.quantity("shear_strength_sd", Quantity::Pressure, m.shear_strength_sd, Bounds::non_negative());
   m.bond_friction_angle = b.quantity("friction_angle", Quantity::Angle, 0.0, Bounds::closed(0.0, 1.5));
+  m.broken_interface = b.string("after_break", "contact", {"contact", "interface"}) == "interface";
+  // The faces' keys only with `after_break: interface` (elsewhere they are unknown keys, not ignored ones).
+  if (m.broken_interface) {
+    m.interface_friction = b.number("interface_friction", m.friction, Bounds::non_negative());
+    m.interface_opening_limit = b.number("interface_opening_limit", m.interface_opening_limit, Bounds{0.0, 1.0, true, false});
+    m.slit_fraction = b.number("slit_fraction", m.slit_fraction, Bounds{0.0, 1.0, false, true});
+  }
   const Config g = c.child_or_empty("grains");
   m.radius_min = g.quantity("radius_min", Quantity::Length, m.radius_min, Bounds::positive());
   m.radius_ratio = g.number("radius_ratio", m.radius_ratio, Bounds::at_least(1.0));

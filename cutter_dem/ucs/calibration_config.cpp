@@ -68,6 +68,12 @@ std::string material_yaml(const Material& m) {
       m.bond_stiffness_ratio, m.bond_radius_multiplier, m.tensile_strength_mean / 1e6, m.tensile_strength_sd / 1e6,
       m.shear_strength_mean / 1e6, m.shear_strength_sd / 1e6, m.bond_friction_angle * 180.0 / M_PI,
       m.radius_min * 1e3, m.radius_ratio, m.radius_distribution, m.seed);
+  // A broken bond's faces: handed on as read (the calibration scales strengths and moduli, not these).
+  if (m.broken_interface) {
+    text.insert(text.find("grains:\n"), fmt::format("  after_break: interface\n  interface_friction: {}\n  interface_opening_limit: {}\n"
+                                                    "  slit_fraction: {}\n",
+                                                    m.interface_friction, m.interface_opening_limit, m.slit_fraction));
+  }
   // Crushable grains are the grains' own strength, which genesis and the UCS test never load (they keep whole
   // grains): the calibration does not scale it and hands it on as it was read.
   if (m.crushing.enabled())

@@ -169,7 +169,10 @@ UcsResult run_ucs_test(const Specimen& specimen, const Material& material, const
       progress(std::min(1.0, ea / s.max_axial_strain),
                fmt::format("strain {:.2e}, stress {:.1f} MPa, cracks {}", ea, sa / 1e6, w.broken_bonds().size()));
     }
-    if (peak > 0 && sa < s.post_peak_fraction * peak && sa < peak - 0.2 * (peak - s.confining_stress)) {
+    // After the peak, once bonds have broken (as the load frame's rule): before the first crack a
+    // fall is the specimen settling from its genesis stress (seen with slits, bond_interface.hpp).
+    if (peak > 0 && sa < s.post_peak_fraction * peak && sa < peak - 0.2 * (peak - s.confining_stress) &&
+        !w.broken_bonds().empty()) {
       res.stop_reason = fmt::format("stress fell below {} of the peak", s.post_peak_fraction);
       break;
     }
