@@ -159,7 +159,8 @@ void write_sweep_outputs(const std::filesystem::path& dir, const std::vector<con
     text += names[l];
     for (const auto& c : ranking_cols) {
       const double v = c.factor * (*c.values)[l];
-      text += "," + (std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string());
+      text += ',';
+      if (std::isfinite(v)) text += fmt::format("{:.10g}", v);
     }
     text += "\n";
   }

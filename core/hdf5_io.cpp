@@ -40,21 +40,23 @@ Writer::~Writer() {
   }
 }
 
-H5::Group Writer::group_for(const std::string& path, std::string* leaf) {
-  H5::Group g = file_->openGroup("/");
-  std::size_t start = path[0] == '/' ? 1 : 0;
-  while (true) {
-    const std::size_t slash = path.find('/', start);
-    if (slash == std::string::npos) {
-      *leaf = path.substr(start);
-      return g;
-    }
-    const std::string name = path.substr(start, slash - start);
-    H5::Group next = g.nameExists(name) ? g.openGroup(name) : g.createGroup(name);
-    g.close();
-    g = std::move(next);
-    start = slash + 1;
+namespace {
+/// The group below `parent` that holds the path's leaf, from `start` on (made where missing). Recursive, so
+/// no H5::Group is ever assigned (its implicit copy assignment is deprecated).
+H5::Group descend(const H5::Group& parent, const std::string& path, std::size_t start, std::string* leaf) {
+  const std::size_t slash = path.find('/', start);
+  if (slash == std::string::npos) {
+    *leaf = path.substr(start);
+    return parent;
   }
+  const std::string name = path.substr(start, slash - start);
+  const H5::Group next = parent.nameExists(name) ? parent.openGroup(name) : parent.createGroup(name);
+  return descend(next, path, slash + 1, leaf);
+}
+}  // namespace
+
+H5::Group Writer::group_for(const std::string& path, std::string* leaf) {
+  return descend(file_->openGroup("/"), path, path[0] == '/' ? 1 : 0, leaf);
 }
 
 void Writer::write(const std::string& path, const std::vector<double>& data, const std::vector<std::size_t>& shape) {
@@ -164,7 +166,8 @@ bool Reader::exists(const std::string& path) const {
   std::string sofar;
   while (start <= path.size()) {
     const std::size_t slash = path.find('/', start);
-    sofar += "/" + path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+    sofar += '/';
+    sofar += path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
     if (!H5Lexists(file_->getId(), sofar.c_str(), H5P_DEFAULT)) return false;
     if (slash == std::string::npos) break;
     start = slash + 1;

@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace drillsim {
 namespace {
 
@@ -183,7 +185,7 @@ std::optional<ParsedQuantity> parse_with_unit(std::string_view text, std::string
   double value = 0.0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), value);
   if (res.ec != std::errc()) {
-    if (why) *why = "'" + std::string(text) + "' is not a number with a unit";
+    if (why) *why = fmt::format("'{}' is not a number with a unit", text);
     return std::nullopt;
   }
   const std::string_view rest = s.substr(static_cast<std::size_t>(res.ptr - s.data()));
@@ -192,11 +194,11 @@ std::optional<ParsedQuantity> parse_with_unit(std::string_view text, std::string
   const auto& table = unit_table();
   const auto it = table.find(unit);
   if (it == table.end()) {
-    if (why) *why = "unknown unit '" + std::string(rest.substr(rest.find_first_not_of(" \t"))) + "'";
+    if (why) *why = fmt::format("unknown unit '{}'", rest.substr(rest.find_first_not_of(" \t")));
     return std::nullopt;
   }
   if (!std::isfinite(value)) {
-    if (why) *why = "'" + std::string(text) + "' is not finite";
+    if (why) *why = fmt::format("'{}' is not finite", text);
     return std::nullopt;
   }
   return ParsedQuantity{value * it->second.factor, it->second.dim};
@@ -213,7 +215,7 @@ std::optional<double> parse_quantity(std::string_view text, Quantity q, double b
   if (parsed->dim == kNone) return parsed->value_si * bare_factor;  // bare number
   if (!(parsed->dim == want)) {
     if (why) {
-      *why = "'" + std::string(text) + "' is not " + std::string(quantity_name(q)) + " (use " + units_for(q) + ")";
+      *why = fmt::format("'{}' is not {} (use {})", text, quantity_name(q), units_for(q));
     }
     return std::nullopt;
   }

@@ -46,7 +46,8 @@ void write_csv(const std::filesystem::path& file, const std::vector<sc::ScratchC
   for (const auto& c : cases) {
     for (std::size_t k = 0; k < std::size(kColumns); ++k) {
       const double v = kColumns[k].value(c);
-      t += (k ? "," : "") + (std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("nan"));
+      if (k) t += ',';
+      t += std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("nan");
     }
     t += "\n";
   }
