@@ -1,8 +1,11 @@
 #pragma once
 // Small worlds for the engine tests.
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/random.hpp"
+#include "cutter_dem/engine/bond_law.hpp"
 #include "cutter_dem/engine/world.hpp"
 
 namespace drillsim::dem::test_worlds {
@@ -40,6 +43,23 @@ inline World random_cluster(int n, std::uint64_t seed, double r = 1e-3, bool wal
     add(0, 0, side, 0); add(side, 0, side, side); add(side, side, 0, side); add(0, side, 0, 0);
   }
   return w;
+}
+
+/// Bonds every pair of w that touches now (Ē_c `modulus`, κ̄ 2.5, λ̄ 1, σ̄_c = c̄ = `strength`, φ̄ 0);
+/// returns how many bonds it made. The world must have been prepared (its Verlet pairs built).
+inline std::size_t bond_touching_pairs(World& w, double modulus, double strength) {
+  const Particles& P = w.particles();
+  std::vector<std::pair<ParticleId, ParticleId>> touching;
+  for (const PairKey k : w.verlet_pair_keys()) {
+    const auto a = static_cast<ParticleId>(k >> 32), b = static_cast<ParticleId>(k & 0xffffffffu);
+    const auto i = w.index_of(a), j = w.index_of(b);
+    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], rs = P.radius[i] + P.radius[j];
+    if (dx * dx + dy * dy < rs * rs) touching.emplace_back(a, b);
+  }
+  for (auto [a, b] : touching)
+    w.add_bond(a, b, make_bond_properties(P.radius[w.index_of(a)], P.radius[w.index_of(b)], modulus, 2.5, 1.0, strength,
+                                          strength, 0.0));
+  return touching.size();
 }
 
 }  // namespace drillsim::dem::test_worlds

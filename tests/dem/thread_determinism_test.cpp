@@ -17,17 +17,7 @@ std::uint64_t run(int threads, std::size_t* cracks) {
   w.settings().track_energy = true;
   w.run(100);
   // bond every touching pair, then crush with the top wall
-  const Particles& P = w.particles();
-  std::vector<std::pair<ParticleId, ParticleId>> touching;
-  for (const PairKey k : w.verlet_pair_keys()) {
-    const auto a = static_cast<ParticleId>(k >> 32), b = static_cast<ParticleId>(k & 0xffffffffu);
-    const auto i = w.index_of(a), j = w.index_of(b);
-    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], rs = P.radius[i] + P.radius[j];
-    if (dx * dx + dy * dy < rs * rs) touching.emplace_back(a, b);
-  }
-  for (auto [a, b] : touching)
-    w.add_bond(a, b, make_bond_properties(P.radius[w.index_of(a)], P.radius[w.index_of(b)], 5e9, 2.5, 1.0, 2e6,
-                                          2e6, 0.0));
+  test_worlds::bond_touching_pairs(w, 5e9, 2e6);
   w.walls()[2].motion = WallMotion::Velocity;
   w.walls()[2].vy = -2.0;
   w.run(500);
