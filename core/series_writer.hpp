@@ -1,6 +1,7 @@
 #pragma once
 // One writer for the time series of every run (cut, drill, UCS and tension curves): the columns as
 // datasets of one HDF5 group, and as CSV text (a header of the column names, one row per sample).
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,10 @@ void write_series(h5::Writer& w, const std::string& group, const std::vector<Ser
 
 /// The columns as CSV text. Columns are of equal length (the first one's rows are written).
 std::string series_csv(const std::vector<SeriesColumn>& columns, const SeriesCsvFormat& format = {});
+
+/// The same text written to `file` atomically (atomic_file.hpp), one row at a time: the whole text is
+/// never held in memory (a long cut's series is megabytes of CSV).
+void write_series_csv(const std::filesystem::path& file, const std::vector<SeriesColumn>& columns,
+                      const SeriesCsvFormat& format = {});
 
 }  // namespace drillsim

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "core/series_writer.hpp"
@@ -36,5 +38,24 @@ TEST(SeriesWriter, HdfColumnsAreTheUnscaledValuesUnderTheGroup) {
   const h5::Reader r(file);
   EXPECT_EQ(r.read("/series/time_s"), t);
   EXPECT_EQ(r.read("/series/v_m_per_s"), v);
+  std::filesystem::remove(file);
+}
+
+TEST(SeriesWriter, StreamedCsvFileIsTheSameTextAsTheCsvString) {
+  // write_series_csv writes row by row (a long cut's CSV is megabytes, never held whole): the file must be
+  // byte for byte the text series_csv gives, blanks and factors included.
+  std::vector<double> t, f;
+  for (int k = 0; k < 3000; ++k) {
+    t.push_back(1e-5 * k);
+    f.push_back(k % 7 == 3 ? std::numeric_limits<double>::infinity() : -1.234567891e6 / (k + 1));
+  }
+  const std::vector<SeriesColumn> cols{{"time_s", &t}, {"force_kN", &f, 1e-3}};
+  const auto file = drillsim::testing::process_path("drillsim_series_writer_test.csv");
+  for (const SeriesCsvFormat format : {SeriesCsvFormat{9, false}, SeriesCsvFormat{10, true}}) {
+    write_series_csv(file, cols, format);
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, series_csv(cols, format)) << format.significant_digits;
+  }
   std::filesystem::remove(file);
 }
