@@ -8,18 +8,31 @@ ParticleSnapshot ParticleSnapshot::of(const World& w) {
   s.time = w.time();
   s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy;
   s.id.assign(P.id.begin(), P.id.end());
-  for (const auto& b : w.bonds()) {
-    s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(b.a)));
-    s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b.b)));
-    s.bond_normal.push_back(b.forces.normal);
-    s.bond_shear.push_back(b.forces.shear);
+  // Sized once (a snapshot is kept until the run's outputs are written: no doubling's slack); each view
+  // of the world is freed before the next is made.
+  {
+    const std::vector<World::BondView> bonds = w.bonds();
+    s.bond_a.reserve(bonds.size()); s.bond_b.reserve(bonds.size());
+    s.bond_normal.reserve(bonds.size()); s.bond_shear.reserve(bonds.size());
+    for (const auto& b : bonds) {
+      s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(b.a)));
+      s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b.b)));
+      s.bond_normal.push_back(b.forces.normal);
+      s.bond_shear.push_back(b.forces.shear);
+    }
   }
-  for (const auto& c : w.contacts()) {
-    s.contact_a.push_back(static_cast<std::uint32_t>(w.index_of(c.a)));
-    s.contact_b.push_back(static_cast<std::uint32_t>(w.index_of(c.b)));
-    s.contact_normal.push_back(c.normal);
-    s.contact_shear.push_back(c.shear);
-    s.contact_bonded.push_back(c.bonded ? 1 : 0);
+  {
+    const std::vector<World::ContactView> contacts = w.contacts();
+    s.contact_a.reserve(contacts.size()); s.contact_b.reserve(contacts.size());
+    s.contact_normal.reserve(contacts.size()); s.contact_shear.reserve(contacts.size());
+    s.contact_bonded.reserve(contacts.size());
+    for (const auto& c : contacts) {
+      s.contact_a.push_back(static_cast<std::uint32_t>(w.index_of(c.a)));
+      s.contact_b.push_back(static_cast<std::uint32_t>(w.index_of(c.b)));
+      s.contact_normal.push_back(c.normal);
+      s.contact_shear.push_back(c.shear);
+      s.contact_bonded.push_back(c.bonded ? 1 : 0);
+    }
   }
   return s;
 }
