@@ -130,6 +130,7 @@ std::size_t World::bond_count() const {
 
 std::vector<World::BondView> World::bonds() const {
   std::vector<BondView> out;
+  out.reserve(bond_count());  // at its size: a snapshot's copy at the cut's memory peak (issue 17 item 4)
   for (std::size_t b = 0; b < bstate_.size(); ++b)
     if (bstate_[b] == BondState::Intact) out.push_back({bid_a_[b], bid_b_[b], bforces_[b], bprops_[b]});
   return out;
