@@ -30,9 +30,11 @@ class CutScene : public Scene {
   void run(const RunContext& ctx, Summary& summary) override {
     dem::cutting::CutSetup s = s_;
     s.threads = std::max(s.threads, ctx.threads);
+    // The process as it stands before the specimen is built: the summary's memory above the start (decision 95).
+    const dem::MemoryMark memory_at_start = dem::MemoryMark::now();
     bool reused = false;
     std::filesystem::path file;
-    const dem::Specimen sp = dem::cached_specimen(dem::cutting::specimen_recipe(s), &reused, &file);
+    dem::Specimen sp = dem::cached_specimen(dem::cutting::specimen_recipe(s), &reused, &file);
     inform(fmt::format("specimen {} ({}): {} grains, {} touching pairs", file.string(), reused ? "reused" : "made",
                        sp.size(), sp.touch_a.size()));
     Progress progress("cut", 1.0, "");
@@ -40,6 +42,7 @@ class CutScene : public Scene {
     opt.progress = [&](double f, const std::string& note) { progress.update(f, note); };
     dem::cutting::CutResult partial;
     opt.partial = &partial;
+    opt.memory_at_start = memory_at_start;
     dem::cutting::CutResult r;
     try {
       r = dem::cutting::run_cut(s, sp, opt);
@@ -53,6 +56,7 @@ class CutScene : public Scene {
       }
       throw;
     }
+    sp = dem::Specimen{};  // the world was built from it; freed before the outputs are written
     r.specimen_reused = reused;
     progress.finish(r.stop_reason);
     if (ctx.process == 0) dem::cutting::write_cut_results(ctx.out_dir, s, r, yaml_);

@@ -94,7 +94,7 @@ void write_cut_results(const std::filesystem::path& dir, const CutSetup& setup, 
     w.stamp_provenance();
     w.commit();
   }
-  write_text_atomically(dir / "timeseries.csv", series_csv(cols, {9, false}));
+  write_series_csv(dir / "timeseries.csv", cols, {9, false});  // streamed: never the whole text in memory
   std::filesystem::create_directories(dir / "snapshots");
   std::vector<BrokenBond> shifted = r.cracks;  // on the cut's clock, as the snapshots
   for (BrokenBond& b : shifted) b.time -= r.cut_start_world_time_s;
@@ -214,11 +214,25 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("steps", r.steps);
   sm.set("loop_seconds", r.loop_seconds);
   sm.set("particle_steps_per_second", r.particle_steps_per_second);
-  // The process's peak resident set so far (getrusage ru_maxrss: the run, its specimen and the
-  // program itself), and that over the particles: the memory figure of issue 17 (target < 1 KiB).
-  const std::size_t peak = peak_rss_bytes();
+  // Memory (issue 17 item 4; decisions 65, 95). peak_rss_bytes: the whole process's peak resident set so
+  // far (ru_maxrss; executable, libraries, specimen, world, outputs), and that over the particles.
+  // peak_rss_above_start_bytes: the peak since the mark taken just before the specimen was built, less the
+  // resident set then — what the cut added to the process (its specimen, world, series, snapshots and the
+  // writing of its files), and that over the particles: the figure the 1 KiB target is read against.
+  const MemoryMark& m = r.memory_at_start;
+  const std::size_t peak = m.taken() ? m.process_peak_bytes() : peak_rss_bytes();
+  const auto per_particle = [&](std::size_t bytes) {
+    return r.particles > 0 ? static_cast<double>(bytes) / static_cast<double>(r.particles) : 0.0;
+  };
   sm.set("peak_rss_bytes", peak);
-  sm.set("peak_rss_bytes_per_particle", r.particles > 0 ? static_cast<double>(peak) / static_cast<double>(r.particles) : 0.0);
+  sm.set("peak_rss_bytes_per_particle", per_particle(peak));
+  if (m.taken()) {
+    sm.set("rss_at_start_bytes", m.rss_bytes);
+    sm.set("peak_rss_above_start_bytes", m.peak_above_bytes());
+    sm.set("peak_rss_above_start_bytes_per_particle", per_particle(m.peak_above_bytes()));
+  }
+  sm.set("world_arrays_bytes", r.world_arrays_bytes);  // World::memory_bytes at the end of the cut (capacity)
+  sm.set("world_arrays_bytes_per_particle", per_particle(r.world_arrays_bytes));
   sm.set("threads", s.threads);
   sm.set("force_profile", s.force.describe());
   sm.set("speed_profile", s.speed.describe());

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cutter_dem/benchmark/memory_use.hpp"
 #include "cutter_dem/cutting/cutter_geometry.hpp"
 #include "cutter_dem/engine/broken_bond.hpp"
 #include "cutter_dem/engine/particle_snapshot.hpp"
@@ -32,6 +33,19 @@ struct CutSeries {
       energy_removed_J_per_m, energy_crushing_J_per_m;
   std::vector<double> energy_residual_J_per_m; // Δstored − (input − dissipated)
   std::size_t size() const { return time_s.size(); }
+  /// Every column, in the order of the struct (for sizing them together).
+  std::vector<std::vector<double>*> columns() {
+    return {&time_s, &tip_x_m, &tip_y_m, &depth_m, &running_mean_depth_m, &force_horizontal_N_per_m,
+            &force_vertical_N_per_m, &applied_force_N_per_m, &speed_m_per_s, &pressure_Pa,
+            &pressure_force_on_cutter_y_N_per_m, &work_horizontal_J_per_m, &work_vertical_J_per_m, &cracks_tensile,
+            &cracks_shear, &bonds_left, &particles_removed, &grains_crushed, &energy_input_J_per_m,
+            &energy_pressure_J_per_m, &energy_kinetic_J_per_m, &energy_strain_J_per_m, &energy_friction_J_per_m,
+            &energy_damping_J_per_m, &energy_bonds_J_per_m, &energy_removed_J_per_m, &energy_crushing_J_per_m,
+            &energy_residual_J_per_m};
+  }
+  void reserve(std::size_t samples) {
+    for (std::vector<double>* c : columns()) c->reserve(samples);
+  }
 };
 
 /// The particles (time: s of cutting, negative before the cut) and the cutter's outline.
@@ -87,6 +101,10 @@ struct CutResult {
   std::string stop_rule_figure;
   double stop_relative_stderr = 0.0;
   bool stop_tolerance_met = false;
+  // Memory (issue 17 item 4): the process before the specimen was built (cut_run.hpp), and what the
+  // world's arrays hold at the end of the cut (World::memory_bytes, capacity), bytes.
+  MemoryMark memory_at_start;
+  std::size_t world_arrays_bytes = 0;
 };
 
 }  // namespace drillsim::dem::cutting

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <unordered_set>
+#include <utility>
 
 #include <fmt/format.h>
 #ifdef _OPENMP
@@ -87,6 +88,7 @@ class CutRun {
         clean_rng_(Random::derive(s.material.seed, 0xc1ea)) {}
 
   CutResult run() {
+    res_.memory_at_start = options_.memory_at_start;
     build_world();
     place_cutter();
     try {
@@ -100,7 +102,9 @@ class CutRun {
       throw;
     }
     finish(stop_);
-    return res_;
+    // Moved, not copied: a copy would hold the series, snapshots and cracks twice beside the world
+    // (the run's memory peak; issue 17 item 4). The run is over: nothing reads res_ again.
+    return std::move(res_);
   }
 
  private:
@@ -210,6 +214,9 @@ class CutRun {
     res_.cut_start_world_time_s = t0_;
     prev_depth_ = depth_of(cutter_tip(w_, cutter_));
     work_h_ = work_v_ = 0.0;  // ME counts from the start of the cut
+    // A run to a duration knows its samples (t = 0, one per interval, and the end): the columns are sized
+    // once rather than doubled (up to twice the memory, and a copy at each doubling).
+    if (s_.stop.duration > 0) res_.series.reserve(static_cast<std::size_t>(s_.stop.duration / s_.output_interval) + 3);
     sample(0.0);
     next_sample_ = s_.output_interval;
     long last_progress = 0;
@@ -428,6 +435,7 @@ class CutRun {
     res_.particle_steps_per_second = res_.loop_seconds > 0 ? particle_steps_ / res_.loop_seconds : 0.0;
     res_.timestep_s = w_.timestep();
     res_.critical_timestep_s = w_.critical_timestep();
+    res_.world_arrays_bytes = w_.memory_bytes();
     res_.cracks.assign(w_.broken_bonds().begin() + static_cast<long>(cracks0_), w_.broken_bonds().end());
     if (frame_.rock_moves())  // where each crack formed, in the rock's coordinates
       for (std::size_t k = 0; k < res_.cracks.size() && k < crack_shift_.size(); ++k)
@@ -484,9 +492,11 @@ GenesisRecipe specimen_recipe(const CutSetup& s) {
 
 CutResult run_cut(const CutSetup& s, const CutRunOptions& options) {
   s.validate();
+  CutRunOptions o = options;
+  if (!o.memory_at_start.taken()) o.memory_at_start = MemoryMark::now();  // before the specimen
   bool reused = false;
   const Specimen specimen = cached_specimen(specimen_recipe(s), &reused);
-  CutResult r = run_cut(s, specimen, options);
+  CutResult r = run_cut(s, specimen, o);
   r.specimen_reused = reused;
   return r;
 }
@@ -497,6 +507,11 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
     throw InputError(fmt::format("cut: the specimen is {:g} x {:g} m, the setup asks for {:g} x {:g} m", specimen.width,
                                  specimen.height, s.specimen.length, s.specimen.depth));
   ThreadScope threads(s.threads);
+  if (!options.memory_at_start.taken()) {
+    CutRunOptions o = options;
+    o.memory_at_start = MemoryMark::now();
+    return CutRun(s, specimen, o).run();
+  }
   return CutRun(s, specimen, options).run();
 }
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "cutter_dem/benchmark/memory_use.hpp"
 #include "cutter_dem/cutting/cut_result.hpp"
 #include "cutter_dem/cutting/cut_setup.hpp"
 #include "cutter_dem/genesis/genesis_recipe.hpp"
@@ -18,6 +19,10 @@ struct CutRunOptions {
   /// When given, a run that fails (SimulationError) leaves here what it had done so far (series,
   /// figures over it, cracks, snapshots; stop_reason "failed: ...") before the error is rethrown.
   CutResult* partial = nullptr;
+  /// The process's memory just before the specimen was built (the caller's mark, e.g. the cut scene's); when
+  /// not taken, run_cut takes it: before the specimen when it builds one, else at its start. The result
+  /// keeps it (CutResult::memory_at_start) for the summary's memory above the start (decision 95).
+  MemoryMark memory_at_start;
 };
 
 /// The cut on the cached genesis specimen of `s` (made and stored in the cache when missing).
