@@ -45,7 +45,7 @@ class CutScene : public Scene {
     opt.memory_at_start = memory_at_start;
     dem::cutting::CutResult r;
     try {
-      r = dem::cutting::run_cut(s, sp, opt);
+      r = dem::cutting::run_cut(s, std::move(sp), opt);  // sp is emptied once the world is built
     } catch (const SimulationError&) {
       // Keep what the failed run did (e.g. the descent to the bottom) for plotting: `drillsim plot`.
       progress.finish("failed");
@@ -56,7 +56,6 @@ class CutScene : public Scene {
       }
       throw;
     }
-    sp = dem::Specimen{};  // the world was built from it; freed before the outputs are written
     r.specimen_reused = reused;
     progress.finish(r.stop_reason);
     if (ctx.process == 0) dem::cutting::write_cut_results(ctx.out_dir, s, r, yaml_);

@@ -81,8 +81,9 @@ void to_rock_frame(CutSnapshot& s, const CutFrame& f, double v) {
 /// Every phase reads the setup and updates the run's state; nothing else holds state.
 class CutRun {
  public:
-  CutRun(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options)
-      : s_(s), options_(options), specimen_(specimen), L_(s.specimen.length), D_(s.specimen.depth),
+  /// `disposable`: when given (it is `specimen`), emptied once the world is built from it.
+  CutRun(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options, Specimen* disposable = nullptr)
+      : s_(s), options_(options), specimen_(specimen), disposable_(disposable), L_(s.specimen.length), D_(s.specimen.depth),
         r_min_(s.material.radius_min), r_max_(r_min_ * s.material.radius_ratio),
         scratch_(s.control == CutControl::Depth), pressurised_(s.bhp.upper_bound() > 0.0),
         clean_rng_(Random::derive(s.material.seed, 0xc1ea)) {}
@@ -115,6 +116,7 @@ class CutRun {
     s_.numerics.apply(ws);
     ws.track_energy = true;
     w_ = make_bonded_world(specimen_, s_.material, ws);
+    if (disposable_) *disposable_ = Specimen{};  // the world holds what the run needs of it
     {  // dashpots (damping: dashpots) on every contact: grains here, walls and cutter below
       ContactModel grains = w_.contact_model();
       s_.numerics.apply(grains);
@@ -458,6 +460,7 @@ class CutRun {
   const CutSetup& s_;
   const CutRunOptions& options_;
   const Specimen& specimen_;
+  Specimen* disposable_;
   const double L_, D_, r_min_, r_max_;
   const bool scratch_, pressurised_;
   CutResult res_;
@@ -495,13 +498,13 @@ CutResult run_cut(const CutSetup& s, const CutRunOptions& options) {
   CutRunOptions o = options;
   if (!o.memory_at_start.taken()) o.memory_at_start = MemoryMark::now();  // before the specimen
   bool reused = false;
-  const Specimen specimen = cached_specimen(specimen_recipe(s), &reused);
-  CutResult r = run_cut(s, specimen, o);
+  CutResult r = run_cut(s, cached_specimen(specimen_recipe(s), &reused), o);
   r.specimen_reused = reused;
   return r;
 }
 
-CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options) {
+namespace {
+CutResult run_cut_on(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options, Specimen* disposable) {
   s.validate();
   if (std::fabs(specimen.width - s.specimen.length) > 1e-9 || std::fabs(specimen.height - s.specimen.depth) > 1e-9)
     throw InputError(fmt::format("cut: the specimen is {:g} x {:g} m, the setup asks for {:g} x {:g} m", specimen.width,
@@ -510,9 +513,18 @@ CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptio
   if (!options.memory_at_start.taken()) {
     CutRunOptions o = options;
     o.memory_at_start = MemoryMark::now();
-    return CutRun(s, specimen, o).run();
+    return CutRun(s, specimen, o, disposable).run();
   }
-  return CutRun(s, specimen, options).run();
+  return CutRun(s, specimen, options, disposable).run();
+}
+}  // namespace
+
+CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options) {
+  return run_cut_on(s, specimen, options, nullptr);
+}
+
+CutResult run_cut(const CutSetup& s, Specimen&& specimen, const CutRunOptions& options) {
+  return run_cut_on(s, specimen, options, &specimen);
 }
 
 }  // namespace drillsim::dem::cutting

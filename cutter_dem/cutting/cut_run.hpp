@@ -31,6 +31,10 @@ CutResult run_cut(const CutSetup& s, const CutRunOptions& options = {});
 /// The cut on a given specimen (its box must be s.specimen.length × s.specimen.depth).
 CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options = {});
 
+/// The same, emptying `specimen` once the world is built from it: its arrays are not held beside the world's
+/// for the run (issue 17 item 4). The cut scene's call.
+CutResult run_cut(const CutSetup& s, Specimen&& specimen, const CutRunOptions& options = {});
+
 /// The genesis recipe of the specimen a cut uses.
 GenesisRecipe specimen_recipe(const CutSetup& s);
 

@@ -4,12 +4,9 @@ namespace drillsim::dem {
 
 ParticleSnapshot ParticleSnapshot::of(const World& w) {
   ParticleSnapshot s;
-  const Particles& P = w.particles();
   s.time = w.time();
-  s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy;
-  s.id.assign(P.id.begin(), P.id.end());
   // Sized once (a snapshot is kept until the run's outputs are written: no doubling's slack); each view
-  // of the world is freed before the next is made.
+  // of the world is freed before the next is made, the largest (the bonds, with their properties) first.
   {
     const std::vector<World::BondView> bonds = w.bonds();
     s.bond_a.reserve(bonds.size()); s.bond_b.reserve(bonds.size());
@@ -21,6 +18,9 @@ ParticleSnapshot ParticleSnapshot::of(const World& w) {
       s.bond_shear.push_back(b.forces.shear);
     }
   }
+  const Particles& P = w.particles();
+  s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy;
+  s.id.assign(P.id.begin(), P.id.end());
   {
     const std::vector<World::ContactView> contacts = w.contacts();
     s.contact_a.reserve(contacts.size()); s.contact_b.reserve(contacts.size());
