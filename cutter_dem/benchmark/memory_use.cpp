@@ -22,19 +22,24 @@ std::size_t current_rss_bytes() {
   return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
 }
 
-std::size_t resident_high_water_bytes() {
+namespace {
+/// A "Vm...:  N kB" line of /proc/self/status, bytes; 0 when it cannot be read.
+std::size_t status_bytes(const std::string& field) {
   std::ifstream f("/proc/self/status");
   std::string key;
   while (f >> key) {
-    if (key == "VmHWM:") {
+    if (key == field) {
       std::size_t kib = 0;
-      f >> kib;  // "VmHWM:   12345 kB"
+      f >> kib;
       return kib * 1024;
     }
     f.ignore(1 << 12, '\n');
   }
   return 0;
 }
+}  // namespace
+
+std::size_t resident_high_water_bytes() { return status_bytes("VmHWM:"); }
 
 bool reset_resident_high_water() {
   std::ofstream f("/proc/self/clear_refs");
@@ -48,7 +53,8 @@ MemoryMark MemoryMark::now() {
   MemoryMark m;
   m.peak_before_bytes = peak_rss_bytes();
   m.high_water_reset = reset_resident_high_water() && resident_high_water_bytes() > 0;
-  m.rss_bytes = current_rss_bytes();
+  // From the same file as the high-water mark (statm's count may lag /proc/self/status's by some pages).
+  m.rss_bytes = m.high_water_reset ? status_bytes("VmRSS:") : current_rss_bytes();
   return m;
 }
 
@@ -62,6 +68,8 @@ std::size_t MemoryMark::peak_above_bytes() const {
   return p > rss_bytes ? p - rss_bytes : 0;
 }
 
-std::size_t MemoryMark::process_peak_bytes() const { return std::max(peak_before_bytes, peak_rss_bytes()); }
+std::size_t MemoryMark::process_peak_bytes() const {
+  return std::max({peak_before_bytes, peak_rss_bytes(), peak_since_bytes()});
+}
 
 }  // namespace drillsim::dem

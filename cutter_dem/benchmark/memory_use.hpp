@@ -20,7 +20,7 @@ bool reset_resident_high_water();
 /// resets the high-water mark, so that the peak from then on is the run's own even in a process that
 /// peaked higher earlier (a test binary, a sweep); the whole process's peak is kept in peak_before.
 struct MemoryMark {
-  std::size_t rss_bytes = 0;          // resident at the mark
+  std::size_t rss_bytes = 0;          // resident at the mark (VmRSS, the high-water mark's own count)
   std::size_t peak_before_bytes = 0;  // ru_maxrss at the mark: the process's peak until then
   bool high_water_reset = false;      // VmHWM was reset at the mark
   bool taken() const { return rss_bytes > 0; }
@@ -30,7 +30,8 @@ struct MemoryMark {
   std::size_t peak_since_bytes() const;
   /// peak_since_bytes() − rss_bytes (0 when not taken): the memory the run added above the process.
   std::size_t peak_above_bytes() const;
-  /// The whole process's peak so far: max(peak_before_bytes, ru_maxrss) (a reset lowers ru_maxrss's part).
+  /// The whole process's peak so far: the largest of peak_before_bytes, ru_maxrss (which a reset lowers) and
+  /// peak_since_bytes() (the kernel's two counts may differ by some pages).
   std::size_t process_peak_bytes() const;
 };
 }  // namespace drillsim::dem
