@@ -30,9 +30,11 @@ class CutScene : public Scene {
   void run(const RunContext& ctx, Summary& summary) override {
     dem::cutting::CutSetup s = s_;
     s.threads = std::max(s.threads, ctx.threads);
+    // The process as it stands before the specimen is built: the summary's memory above the start (decision 95).
+    const dem::MemoryMark memory_at_start = dem::MemoryMark::now();
     bool reused = false;
     std::filesystem::path file;
-    const dem::Specimen sp = dem::cached_specimen(dem::cutting::specimen_recipe(s), &reused, &file);
+    dem::Specimen sp = dem::cached_specimen(dem::cutting::specimen_recipe(s), &reused, &file);
     inform(fmt::format("specimen {} ({}): {} grains, {} touching pairs", file.string(), reused ? "reused" : "made",
                        sp.size(), sp.touch_a.size()));
     Progress progress("cut", 1.0, "");
@@ -40,9 +42,10 @@ class CutScene : public Scene {
     opt.progress = [&](double f, const std::string& note) { progress.update(f, note); };
     dem::cutting::CutResult partial;
     opt.partial = &partial;
+    opt.memory_at_start = memory_at_start;
     dem::cutting::CutResult r;
     try {
-      r = dem::cutting::run_cut(s, sp, opt);
+      r = dem::cutting::run_cut(s, std::move(sp), opt);  // sp is emptied once the world is built
     } catch (const SimulationError&) {
       // Keep what the failed run did (e.g. the descent to the bottom) for plotting: `drillsim plot`.
       progress.finish("failed");

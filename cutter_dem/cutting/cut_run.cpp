@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <unordered_set>
+#include <utility>
 
 #include <fmt/format.h>
 #ifdef _OPENMP
@@ -80,13 +81,15 @@ void to_rock_frame(CutSnapshot& s, const CutFrame& f, double v) {
 /// Every phase reads the setup and updates the run's state; nothing else holds state.
 class CutRun {
  public:
-  CutRun(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options)
-      : s_(s), options_(options), specimen_(specimen), L_(s.specimen.length), D_(s.specimen.depth),
+  /// `disposable`: when given (it is `specimen`), emptied once the world is built from it.
+  CutRun(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options, Specimen* disposable = nullptr)
+      : s_(s), options_(options), specimen_(specimen), disposable_(disposable), L_(s.specimen.length), D_(s.specimen.depth),
         r_min_(s.material.radius_min), r_max_(r_min_ * s.material.radius_ratio),
         scratch_(s.control == CutControl::Depth), pressurised_(s.bhp.upper_bound() > 0.0),
         clean_rng_(Random::derive(s.material.seed, 0xc1ea)) {}
 
   CutResult run() {
+    res_.memory_at_start = options_.memory_at_start;
     build_world();
     place_cutter();
     try {
@@ -100,7 +103,9 @@ class CutRun {
       throw;
     }
     finish(stop_);
-    return res_;
+    // Moved, not copied: a copy would hold the series, snapshots and cracks twice beside the world
+    // (the run's memory peak; issue 17 item 4). The run is over: nothing reads res_ again.
+    return std::move(res_);
   }
 
  private:
@@ -111,6 +116,7 @@ class CutRun {
     s_.numerics.apply(ws);
     ws.track_energy = true;
     w_ = make_bonded_world(specimen_, s_.material, ws);
+    if (disposable_) *disposable_ = Specimen{};  // the world holds what the run needs of it
     {  // dashpots (damping: dashpots) on every contact: grains here, walls and cutter below
       ContactModel grains = w_.contact_model();
       s_.numerics.apply(grains);
@@ -210,6 +216,9 @@ class CutRun {
     res_.cut_start_world_time_s = t0_;
     prev_depth_ = depth_of(cutter_tip(w_, cutter_));
     work_h_ = work_v_ = 0.0;  // ME counts from the start of the cut
+    // A run to a duration knows its samples (t = 0, one per interval, and the end): the columns are sized
+    // once rather than doubled (up to twice the memory, and a copy at each doubling).
+    if (s_.stop.duration > 0) res_.series.reserve(static_cast<std::size_t>(s_.stop.duration / s_.output_interval) + 3);
     sample(0.0);
     next_sample_ = s_.output_interval;
     long last_progress = 0;
@@ -428,6 +437,7 @@ class CutRun {
     res_.particle_steps_per_second = res_.loop_seconds > 0 ? particle_steps_ / res_.loop_seconds : 0.0;
     res_.timestep_s = w_.timestep();
     res_.critical_timestep_s = w_.critical_timestep();
+    res_.world_arrays_bytes = w_.memory_bytes();
     res_.cracks.assign(w_.broken_bonds().begin() + static_cast<long>(cracks0_), w_.broken_bonds().end());
     if (frame_.rock_moves())  // where each crack formed, in the rock's coordinates
       for (std::size_t k = 0; k < res_.cracks.size() && k < crack_shift_.size(); ++k)
@@ -450,6 +460,7 @@ class CutRun {
   const CutSetup& s_;
   const CutRunOptions& options_;
   const Specimen& specimen_;
+  Specimen* disposable_;
   const double L_, D_, r_min_, r_max_;
   const bool scratch_, pressurised_;
   CutResult res_;
@@ -484,20 +495,36 @@ GenesisRecipe specimen_recipe(const CutSetup& s) {
 
 CutResult run_cut(const CutSetup& s, const CutRunOptions& options) {
   s.validate();
+  CutRunOptions o = options;
+  if (!o.memory_at_start.taken()) o.memory_at_start = MemoryMark::now();  // before the specimen
   bool reused = false;
-  const Specimen specimen = cached_specimen(specimen_recipe(s), &reused);
-  CutResult r = run_cut(s, specimen, options);
+  CutResult r = run_cut(s, cached_specimen(specimen_recipe(s), &reused), o);
   r.specimen_reused = reused;
   return r;
 }
 
-CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options) {
+namespace {
+CutResult run_cut_on(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options, Specimen* disposable) {
   s.validate();
   if (std::fabs(specimen.width - s.specimen.length) > 1e-9 || std::fabs(specimen.height - s.specimen.depth) > 1e-9)
     throw InputError(fmt::format("cut: the specimen is {:g} x {:g} m, the setup asks for {:g} x {:g} m", specimen.width,
                                  specimen.height, s.specimen.length, s.specimen.depth));
   ThreadScope threads(s.threads);
-  return CutRun(s, specimen, options).run();
+  if (!options.memory_at_start.taken()) {
+    CutRunOptions o = options;
+    o.memory_at_start = MemoryMark::now();
+    return CutRun(s, specimen, o, disposable).run();
+  }
+  return CutRun(s, specimen, options, disposable).run();
+}
+}  // namespace
+
+CutResult run_cut(const CutSetup& s, const Specimen& specimen, const CutRunOptions& options) {
+  return run_cut_on(s, specimen, options, nullptr);
+}
+
+CutResult run_cut(const CutSetup& s, Specimen&& specimen, const CutRunOptions& options) {
+  return run_cut_on(s, specimen, options, &specimen);
 }
 
 }  // namespace drillsim::dem::cutting
