@@ -33,6 +33,6 @@ add_custom_command(
   VERBATIM)
 target_sources(drillsim_dem PRIVATE ${_gen}/code_version.cpp)
 
-# The batched contact law is vectorised by the compiler (engine/contact_batch.cpp): sqrt without the
+# The batched contact and bond laws are vectorised by the compiler (engine/contact_batch.cpp, bond_batch.cpp): sqrt without the
 # errno branch and selects that may evaluate both sides; neither option changes a rounded result.
-set_source_files_properties(${_d}/engine/contact_batch.cpp ${_d}/engine/motion_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(${_d}/engine/contact_batch.cpp ${_d}/engine/motion_batch.cpp ${_d}/engine/bond_batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

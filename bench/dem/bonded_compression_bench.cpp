@@ -8,6 +8,9 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cstdio>
+#include <string>
+
 #include "cutter_dem/benchmark/memory_use.hpp"
 #include "cutter_dem/genesis/genesis.hpp"
 #include "cutter_dem/genesis/bond_specimen.hpp"
@@ -65,4 +68,19 @@ void BM_BondedCompression(benchmark::State& state) {
   state.counters["peak_rss_bytes_per_particle"] = static_cast<double>(peak - std::min(peak, rss0)) / n;
 }
 BENCHMARK(BM_BondedCompression)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Not a timing: the specimen's state after 300 + 2000 steps, as World::state_hash (label, hex), so that
+// a change to the engine can show it gives the same bits (docs/benchmarks.md; decision 98).
+void BM_BondedSpecimenStateHash(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    World w = bonded_world();
+    w.run(300);
+    w.run(2000);
+    char hex[32];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(w.state_hash()));
+    state.SetLabel(std::string("state_hash=") + hex + " broken=" + std::to_string(w.broken_bonds().size()));
+  }
+}
+BENCHMARK(BM_BondedSpecimenStateHash)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 }  // namespace

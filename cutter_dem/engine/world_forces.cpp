@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cutter_dem/engine/bond_batch.hpp"
 #include "cutter_dem/engine/chunking.hpp"
 #include "cutter_dem/engine/contact_batch.hpp"
 #include "cutter_dem/engine/contact_law.hpp"
@@ -77,24 +78,6 @@ inline PairForce contact_force(const Particles& P, std::uint32_t i, std::uint32_
   if constexpr (kRoll)
     add_rolling(P.omega[i] - P.omega[j], pc.kn, pc.kn * (rs - k.d), ri * rj / rs, m, dt, *roll, f.ti, f.tj, f.slip);
   return f;
-}
-
-/// True when the bond certainly does not fail this step, judged without a division: bond_failure's
-/// two criteria multiplied through by A·I (tensile) and A (shear), both positive,
-///   −F̄_n I + |M̄| R̄ A < σ̄_c A I,      |F̄_s| < c̄ A + F̄_n tan φ̄,
-/// with a relative margin far above the few ulps by which these products and bond_failure's
-/// quotients can differ: a bond that passes would pass bond_failure too, and any other goes to
-/// bond_failure itself (so the failure decision is bond_failure's, bit for bit).
-inline bool surely_intact(const BondForces& f, const BondProperties& p) {
-  constexpr double kMargin = 1e-12;  // relative; the two routes differ by ~1e-15
-  const double area_inertia = p.area * p.inertia;
-  const double sn = -f.normal * p.inertia, sm = std::fabs(f.moment) * p.radius * p.area;
-  const double limit_t = p.tensile_strength * area_inertia;
-  const bool tensile_ok = sn + sm + kMargin * (std::fabs(sn) + sm + std::fabs(limit_t)) < limit_t;
-  const double tau = std::fabs(f.shear), limit_s = p.cohesion * p.area + f.normal * p.tan_friction_angle;
-  const bool shear_ok =
-      tau + kMargin * (tau + std::fabs(p.cohesion * p.area) + std::fabs(f.normal * p.tan_friction_angle)) < limit_s;
-  return tensile_ok && shear_ok;  // false for NaN or overflow too: then bond_failure decides
 }
 
 /// Spring energy a pair's shear state still holds when it stops touching (booked as friction).
@@ -189,6 +172,17 @@ void World::forces_kernel(const Team& team) {
   batch_law.shear_damping_ratio = m.shear_damping_ratio;
   batch_law.dt = dt;
   batch_law.track = kTrack;
+  const BondBatchInput bond_in{P.x.data(),        P.y.data(),           P.vx.data(),     P.vy.data(),
+                               P.omega.data(),    P.radius.data(),      P.mass.data(),   P.inv_mass.data(),
+                               P.inv_inertia.data(), bi_.data(),        bj_.data(),      bcoef_.data(),
+                               bshear_.data(),    bprops_.data(),       bforces_.data()};
+  BondBatchLaw bond_law;
+  bond_law.inv_stiffness_ratio = 1.0 / m.stiffness_ratio;
+  bond_law.friction = m.friction;
+  bond_law.shear_damping_ratio = m.shear_damping_ratio;
+  bond_law.bond_damping_ratio = bond_beta;
+  bond_law.dt = dt;
+  bond_law.track = kTrack;
   std::vector<PendingCrack>& cracks = pending_cracks_[static_cast<std::size_t>(team.id)];
 
   // One bonded pair (its bond intact, or broken since the last rebuild): the contact, when the
@@ -297,6 +291,33 @@ void World::forces_kernel(const Team& team) {
     return broke;
   };
 
+  // Bonds [first, last) (not kRoll): the batch (bond_batch.hpp) for every pair whose bond is intact and
+  // surely stays so, the scalar bonded pair for the others; then each pair's forces go to emit(b, fx,
+  // fy, ti, tj), in bond order. The energies the batch gives are added in the scalar pair's order
+  // (contact slip; contact dashpot, then bond dashpot); where the scalar pair adds nothing the batch
+  // gives +0, which leaves a sum that is never −0 unchanged (the same bits).
+  auto bonds_batched = [&](std::size_t first, std::size_t last, int& broken, double& slip, double& dash, auto&& emit)
+                           __attribute__((always_inline)) {
+    BondBatchOutput out;
+    for (std::size_t b0 = first; b0 < last; b0 += kBondBatch) {
+      const std::size_t nb = std::min(kBondBatch, last - b0);
+      intact_bond_forces(bond_in, bond_law, b0, nb, out);
+      for (std::size_t s = 0; s < nb; ++s) {
+        const std::size_t b = b0 + s;
+        double fx, fy, ti, tj;
+        if (bstate_[b] == BondState::Intact && out.ok[s] != 0) {
+          bshear_[b] = out.spring[s];
+          bforces_[b] = {out.normal[s], out.shear[s], out.moment[s]};
+          fx = out.fx[s]; fy = out.fy[s]; ti = out.ti[s]; tj = out.tj[s];
+          if constexpr (kTrack) { slip += out.slip[s]; dash += out.dash_contact[s]; dash += out.dash_bond[s]; }
+        } else {
+          broken += bonded_pair(b, fx, fy, ti, tj, slip, dash);
+        }
+        emit(b, fx, fy, ti, tj);
+      }
+    }
+  };
+
   team.share(nblock, [&](std::size_t blk) {
     for (std::size_t k = block_start_[blk]; k < block_start_[blk + 1]; ++k) {
       P.fx[k] = P.mass[k] * gx + P.fext_x[k];
@@ -351,12 +372,19 @@ void World::forces_kernel(const Team& team) {
     // (A register run over the lower partner, as for the pairs, was measured slower: a grain is
     // the lower partner of only one or two bonds, so the run breaks at a mispredicted branch.)
     int broken = 0;
-    for (std::size_t b = block_bond_start_[blk]; b < block_bond_start_[blk + 1]; ++b) {
-      double fx, fy, ti, tj;
-      broken += bonded_pair(b, fx, fy, ti, tj, slip, dash);
+    auto scatter = [&](std::size_t b, double fx, double fy, double ti, double tj) __attribute__((always_inline)) {
       const std::uint32_t i = bi_[b], j = bj_[b];
       P.fx[i] += fx; P.fy[i] += fy; P.torque[i] += ti;
       P.fx[j] -= fx; P.fy[j] -= fy; P.torque[j] += tj;
+    };
+    if constexpr (kRoll) {
+      for (std::size_t b = block_bond_start_[blk]; b < block_bond_start_[blk + 1]; ++b) {
+        double fx, fy, ti, tj;
+        broken += bonded_pair(b, fx, fy, ti, tj, slip, dash);
+        scatter(b, fx, fy, ti, tj);
+      }
+    } else {
+      bonds_batched(block_bond_start_[blk], block_bond_start_[blk + 1], broken, slip, dash, scatter);
     }
     unit_slip_[blk] = slip; unit_dash_[blk] = dash; unit_broken_[blk] = broken;
   });
@@ -400,8 +428,16 @@ void World::forces_kernel(const Team& team) {
     int broken = 0;
     double slip = 0.0, dash = 0.0;
     const std::size_t end = std::min(nbcross, (ch + 1) * kListChunk);
-    for (std::size_t c = ch * kListChunk; c < end; ++c)
-      broken += bonded_pair(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c], slip, dash);
+    if constexpr (kRoll) {
+      for (std::size_t c = ch * kListChunk; c < end; ++c)
+        broken += bonded_pair(cross_bond_start_ + c, bfx_[c], bfy_[c], bti_[c], btj_[c], slip, dash);
+    } else {
+      bonds_batched(cross_bond_start_ + ch * kListChunk, cross_bond_start_ + end, broken, slip, dash,
+                    [&](std::size_t b, double fx, double fy, double ti, double tj) __attribute__((always_inline)) {
+                      const std::size_t c = b - cross_bond_start_;
+                      bfx_[c] = fx; bfy_[c] = fy; bti_[c] = ti; btj_[c] = tj;
+                    });
+    }
     unit_slip_[unit + ch] = slip; unit_dash_[unit + ch] = dash; unit_broken_[unit + ch] = broken;
   });
   unit += nbc;
