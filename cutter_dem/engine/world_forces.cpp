@@ -213,6 +213,16 @@ void World::forces_kernel(const Team& team) {
     const double d = k.d, nx = k.nx, ny = k.ny, tx = k.tx, ty = k.ty, vn = k.vn, vt = k.vt;
     double normal = 0.0, shear = 0.0, moment = 0.0;  // on i: -normal n + shear t, torque ri shear + moment
     double roll = 0.0;                                // the contact's rolling moment on i (on j: -roll)
+    // The bond's dashpots (bond_law.hpp, bond_dashpot) on an intact bond or on closed faces.
+    auto add_dashpot = [&]() __attribute__((always_inline)) {
+      const BondDashpot dp = bond_dashpot(bprops_[b], bond_beta, 1.0 / (P.inv_mass[i] + P.inv_mass[j]),
+                                          1.0 / (P.inv_inertia[i] + P.inv_inertia[j]), vn, vt, P.omega[j] - P.omega[i],
+                                          dt);
+      normal += dp.forces.normal;
+      shear += dp.forces.shear;
+      moment += dp.forces.moment;
+      if constexpr (kTrack) dash += dp.energy;
+    };
     if (touching) {
       const ContactResponse r =
           linear_contact(rs - d, vn, vt, bshear_[b], cached_coefficients(P, i, j, bcoef_[b], m), dt);
@@ -236,15 +246,7 @@ void World::forces_kernel(const Team& team) {
         normal += f.normal;
         shear += f.shear;
         moment = f.moment;
-        if (bond_beta > 0.0) {
-          const BondDashpot dp = bond_dashpot(bprops_[b], bond_beta, 1.0 / (P.inv_mass[i] + P.inv_mass[j]),
-                                              1.0 / (P.inv_inertia[i] + P.inv_inertia[j]), vn, vt,
-                                              P.omega[j] - P.omega[i], dt);
-          normal += dp.forces.normal;
-          shear += dp.forces.shear;
-          moment += dp.forces.moment;
-          if constexpr (kTrack) dash += dp.energy;
-        }
+        if (bond_beta > 0.0) add_dashpot();
       } else {
         bstate_[b] = broke_state(fail);
         // Midpoint of the gap (or overlap) between the two surfaces, on the line of centres.
@@ -272,15 +274,7 @@ void World::forces_kernel(const Team& team) {
         normal += load.normal;
         shear += f.shear;
         moment = load.moment;
-        if (bond_beta > 0.0 && load.normal > 0.0) {
-          const BondDashpot dp = bond_dashpot(bprops_[b], bond_beta, 1.0 / (P.inv_mass[i] + P.inv_mass[j]),
-                                              1.0 / (P.inv_inertia[i] + P.inv_inertia[j]), vn, vt,
-                                              P.omega[j] - P.omega[i], dt);
-          normal += dp.forces.normal;
-          shear += dp.forces.shear;
-          moment += dp.forces.moment;
-          if constexpr (kTrack) dash += dp.energy;
-        }
+        if (bond_beta > 0.0 && load.normal > 0.0) add_dashpot();
       }
     }
     fx = -normal * nx + shear * tx;
