@@ -30,7 +30,7 @@ class CutScene : public Scene {
   void run(const RunContext& ctx, Summary& summary) override {
     dem::cutting::CutSetup s = s_;
     s.threads = std::max(s.threads, ctx.threads);
-    // The process as it stands before the specimen is built: the summary's memory above the start (decision 95).
+    // The process as it stands before the specimen is built: the summary's memory above the start (decision 97).
     const dem::MemoryMark memory_at_start = dem::MemoryMark::now();
     bool reused = false;
     std::filesystem::path file;

@@ -70,7 +70,7 @@ void BM_BondedCompression(benchmark::State& state) {
 BENCHMARK(BM_BondedCompression)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Not a timing: the specimen's state after 300 + 2000 steps, as World::state_hash (label, hex), so that
-// a change to the engine can show it gives the same bits (docs/benchmarks.md; decision 98).
+// a change to the engine can show it gives the same bits (docs/benchmarks.md; decision 99).
 void BM_BondedSpecimenStateHash(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   for (auto _ : state) {

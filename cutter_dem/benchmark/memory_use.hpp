@@ -1,6 +1,6 @@
 #pragma once
 // Memory figures of the process (Linux): peak and current resident set size, bytes, and a mark from
-// which what a run adds to the process is measured (the cut's summary, decision 95).
+// which what a run adds to the process is measured (the cut's summary, decision 97).
 #include <cstddef>
 
 namespace drillsim::dem {

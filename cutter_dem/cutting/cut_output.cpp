@@ -214,7 +214,7 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("steps", r.steps);
   sm.set("loop_seconds", r.loop_seconds);
   sm.set("particle_steps_per_second", r.particle_steps_per_second);
-  // Memory (issue 17 item 4; decisions 65, 95). peak_rss_bytes: the whole process's peak resident set so
+  // Memory (issue 17 item 4; decisions 65, 97). peak_rss_bytes: the whole process's peak resident set so
   // far (ru_maxrss; executable, libraries, specimen, world, outputs), and that over the particles.
   // peak_rss_above_start_bytes: the peak since the mark taken just before the specimen was built, less the
   // resident set then — what the cut added to the process (its specimen, world, series, snapshots and the

@@ -21,7 +21,7 @@ struct CutRunOptions {
   CutResult* partial = nullptr;
   /// The process's memory just before the specimen was built (the caller's mark, e.g. the cut scene's); when
   /// not taken, run_cut takes it: before the specimen when it builds one, else at its start. The result
-  /// keeps it (CutResult::memory_at_start) for the summary's memory above the start (decision 95).
+  /// keeps it (CutResult::memory_at_start) for the summary's memory above the start (decision 97).
   MemoryMark memory_at_start;
 };
 

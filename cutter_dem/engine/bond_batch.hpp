@@ -1,6 +1,6 @@
 #pragma once
 // The forces of a batch of consecutive bonded pairs whose bond is intact, computed in one loop that
-// the compiler vectorises (decision 98): the same law and the same floating-point operations, in the
+// the compiler vectorises (decision 99): the same law and the same floating-point operations, in the
 // same order per pair, as the scalar bonded pair of world_forces.cpp for an intact bond —
 // pair_kinematics<NormalRounding::Quotient>, linear_contact with the pair's cached k_n, c_n when the
 // disks overlap, update_bond and, with a bond damping ratio, bond_dashpot (bond_law.hpp) — hence the

@@ -1,4 +1,4 @@
-// A cut's summary gives its memory (issue 17 item 4; decisions 65, 95): the whole process's peak resident
+// A cut's summary gives its memory (issue 17 item 4; decisions 65, 97): the whole process's peak resident
 // set, the resident set just before the specimen was built, the peak above it (what the cut added) and each
 // over the particles, and the world's arrays. Checked on a small coarse cut: every figure positive, the
 // parts within the whole, and each per-particle figure its total over the particles.

@@ -1,4 +1,4 @@
-// The memory mark (cutter_dem/benchmark/memory_use.hpp; decision 95): what a run adds above the process is
+// The memory mark (cutter_dem/benchmark/memory_use.hpp; decision 97): what a run adds above the process is
 // the peak resident set after the mark less the resident set at it — memory touched after the mark counts,
 // an earlier and higher peak of the same process (freed before the mark) does not.
 #include <gtest/gtest.h>
