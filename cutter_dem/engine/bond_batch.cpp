@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cutter_dem/engine/isa_dispatch.hpp"
+#include "cutter_dem/engine/selected_contact.hpp"
 
 namespace drillsim::dem {
 
@@ -69,29 +70,14 @@ __attribute__((always_inline)) inline void batch_body(const BondBatchInput& in, 
       cs = two_beta_s * std::sqrt(meff * ks);
     }
     // linear_contact(R_i + R_j − d, v_n, v_t, shear, c, Δt), taken when the disks touch
-    const double overlap = rs - d;
-    const bool touch = overlap > 0.0;
-    const double fn_elastic = kn * overlap, fn = fn_elastic - cn * vn;
-    const bool pushes = 0.0 < fn;
-    const double c_normal = (touch & pushes) ? fn : 0.0;  // std::max(0.0, fn)
-    const double trial = sh0 + ks * vt * dt, cap = mu * fn_elastic, neg_cap = -cap;
-    const bool below = trial < neg_cap, above = cap < trial;  // std::clamp(trial, -cap, cap)
-    const double capped_above = above ? cap : trial;
-    const double c_spring = touch ? (below ? neg_cap : capped_above) : 0.0;
-    const double dashpot_shear = cs * vt;
-    const double c_shear = touch ? c_spring + dashpot_shear : 0.0;
+    const SelectedContact c = selected_linear_contact<kTrack>(rs - d, vn, vt, sh0, kn, cn, ks, cs, mu, dt);
     // the bonded pair: normal = shear = 0, then the contact's when touching
-    double normal = touching ? c_normal : 0.0;
-    double shear = touching ? c_shear : 0.0;
-    out.spring[s] = touching ? c_spring : sh0;
+    double normal = touching ? c.normal : 0.0;
+    double shear = touching ? c.shear : 0.0;
+    out.spring[s] = touching ? c.spring : sh0;
     if constexpr (kTrack) {
-      const bool has_ks = ks > 0.0;
-      const double slip_touch = (std::fabs(trial) - std::fabs(c_spring)) * std::fabs(c_spring) / ks;
-      const double slip_ended = 0.5 * sh0 * sh0 / ks;
-      const double c_slip = has_ks ? (touch ? slip_touch : slip_ended) : 0.0;
-      const double c_dash = touch ? (-(c_normal - fn_elastic) * vn + dashpot_shear * vt) * dt : 0.0;
-      out.slip[s] = touching ? c_slip : 0.0;
-      out.dash_contact[s] = touching ? c_dash : 0.0;
+      out.slip[s] = touching ? c.slip : 0.0;
+      out.dash_contact[s] = touching ? c.dash : 0.0;
     }
     // update_bond
     BondProperties p;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cutter_dem/engine/isa_dispatch.hpp"
+#include "cutter_dem/engine/selected_contact.hpp"
 
 namespace drillsim::dem {
 
@@ -52,28 +53,16 @@ __attribute__((always_inline)) inline void batch_body(const ContactBatchInput& i
       cs = two_beta_s * std::sqrt(meff * ks);
     }
     // linear_contact(R_i + R_j − d, v_n, v_t, shear, c, Δt); every comparison taken, then selected
-    const double overlap = rs - d, sh0 = shear[q];
-    const bool touch = overlap > 0.0;
-    const double fn_elastic = kn * overlap, fn = fn_elastic - cn * vn;
-    const bool pushes = 0.0 < fn;
-    const double normal = (touch & pushes) ? fn : 0.0;  // std::max(0.0, fn)
-    const double trial = sh0 + ks * vt * dt, cap = mu * fn_elastic, neg_cap = -cap;
-    const bool below = trial < neg_cap, above = cap < trial;  // std::clamp(trial, -cap, cap)
-    const double capped_above = above ? cap : trial;
-    const double spring = touch ? (below ? neg_cap : capped_above) : 0.0;
-    const double dashpot_shear = cs * vt;
-    const double sh = touch ? spring + dashpot_shear : 0.0;
+    const SelectedContact c = selected_linear_contact<kTrack>(rs - d, vn, vt, shear[q], kn, cn, ks, cs, mu, dt);
+    const double normal = c.normal, sh = c.shear;
     out.fx[s] = -normal * nx + sh * tx;
     out.fy[s] = -normal * ny + sh * ty;
     out.ti[s] = ri * sh;
     out.tj[s] = rj * sh;
-    out.spring[s] = spring;
+    out.spring[s] = c.spring;
     if constexpr (kTrack) {
-      const bool has_ks = ks > 0.0;
-      const double slip_touch = (std::fabs(trial) - std::fabs(spring)) * std::fabs(spring) / ks;
-      const double slip_ended = 0.5 * sh0 * sh0 / ks;  // the spring's energy when the contact ends
-      out.slip[s] = has_ks ? (touch ? slip_touch : slip_ended) : 0.0;
-      out.dash[s] = touch ? (-(normal - fn_elastic) * vn + dashpot_shear * vt) * dt : 0.0;
+      out.slip[s] = c.slip;
+      out.dash[s] = c.dash;
     }
   }
 }
