@@ -40,6 +40,34 @@ Spread spread_of(const SurrogateTable& t, const std::vector<double>& v, const st
   return out;
 }
 
+// A table made from scratches (decision 105): what it was inverted from, column by column.
+void print_scratch_source(const SurrogateTable& t) {
+  const ScratchSource& src = *t.scratch_source;
+  const std::size_t nd = src.depth_m.size();
+  const std::size_t columns = nd ? src.thrust_N_per_m.size() / nd : 0;
+  std::printf("made from %zu scratches (depth control) per column, inverted at the force axis (monotone "
+              "regression, origin, linear; docs/surrogate_table.md):\n", nd);
+  for (std::size_t c = 0; c < columns; ++c) {
+    // The column's values on the axes after force (row-major over them).
+    std::string where;
+    std::size_t rest = c;
+    for (std::size_t a = t.axis_count(); a-- > 1;) {
+      const TableAxis& ax = t.axes()[a];
+      where = fmt::format("{}={:g}", ax.name, ax.values[rest % ax.size()]) + (where.empty() ? "" : ", ") + where;
+      rest /= ax.size();
+    }
+    std::string row;
+    for (std::size_t i = 0; i < nd; ++i) {
+      const std::size_t p = i * columns + c;
+      row += fmt::format("{}{:g} mm: {:.4g}/{:.4g}", i ? "; " : "", src.depth_m[i] * 1e3, src.thrust_N_per_m[p] * 1e-3,
+                         src.horizontal_force_N_per_m[p] * 1e-3);
+    }
+    const long pooled = c < src.pooled.size() ? static_cast<long>(src.pooled[c]) : 0;
+    std::printf("  %s: d: thrust/F_h kN/m  %s%s\n", where.c_str(), row.c_str(),
+                pooled ? fmt::format(" ({} scratches pooled)", pooled).c_str() : "");
+  }
+}
+
 void print_surrogate_table(const h5::Reader& reader) {
   const SurrogateTable t = SurrogateTable::read(reader.path());
   std::printf("%s: surrogate table (format %s)\n", reader.path().string().c_str(),
@@ -61,12 +89,19 @@ void print_surrogate_table(const h5::Reader& reader) {
     if (a.size() > 8) pts += fmt::format(", ... ({} more)", a.size() - 8);
     std::printf("  %-20s %3zu point(s) in [%g, %g]: %s\n", a.name.c_str(), a.size(), a.min(), a.max(), pts.c_str());
   }
+  if (t.scratch_source) print_scratch_source(t);
   const std::size_t failed = t.cases_failed(), missing = t.cases_missing();
   double wall = 0;
   for (std::size_t i = 0; i < t.case_count(); ++i) wall += t.case_info(i).wall_seconds;
   std::printf("cases: %zu, done %zu, failed %zu, pending %zu; total case time %.4g s\n", t.case_count(),
               t.case_count() - missing, failed, missing - failed, wall);
   std::printf("%s\n", table_seeds_line(t).c_str());
+  std::size_t noted = 0, first_noted = t.case_count();
+  for (std::size_t i = 0; i < t.case_count(); ++i)
+    if (!t.is_missing(i) && !t.case_info(i).note.empty() && noted++ == 0) first_noted = i;
+  if (noted > 0)
+    std::printf("  %zu done case(s) carry a note; the first, case %zu (%s): %s\n", noted, first_noted,
+                t.describe_point(first_noted).c_str(), t.case_info(first_noted).note.c_str());
   std::size_t shown = 0;
   for (std::size_t i = 0; i < t.case_count() && shown < 20; ++i) {
     if (!t.is_missing(i)) continue;

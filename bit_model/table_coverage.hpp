@@ -16,6 +16,7 @@
 // are clamped and counted with `clamp: true`, an error otherwise.
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -69,6 +70,9 @@ struct TableCoverage {
   std::size_t cutters = 0;
   TableRangePolicy policy;  // the model's range rules the verdicts follow
   AxisCoverage force, speed, bhp;
+  // A table made from scratches: the range over its columns of the shallowest scratch's thrust (N/m),
+  // below which its values are the origin's line.
+  std::optional<QueryRange> shallowest_thrust;
   bool any_clamped() const;
   bool any_error() const;
 };

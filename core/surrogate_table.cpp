@@ -238,6 +238,32 @@ void SurrogateTable::write(const fs::path& file) const {
     any_seed_stop = any_seed_stop || !seed_stop[i].empty();
   }
   if (any_seed_stop) w.write_strings("/cases/seed_stop", seed_stop);
+  std::vector<std::string> notes(n);
+  bool any_note = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    notes[i] = cases_[i].note;
+    any_note = any_note || !notes[i].empty();
+  }
+  if (any_note) w.write_strings("/cases/note", notes);
+  if (scratch_source) {
+    // [depth, the axes after force]: the scratches' own grid.
+    const ScratchSource& src = *scratch_source;
+    std::vector<std::size_t> sshape{src.depth_m.size()};
+    std::vector<std::string> snames{"depth_m"};
+    for (std::size_t a = 1; a < axes_.size(); ++a) {
+      sshape.push_back(axes_[a].size());
+      snames.push_back(axes_[a].name);
+    }
+    w.write("/scratch/depth_m", src.depth_m);
+    w.write("/scratch/mean_thrust_N_per_m", src.thrust_N_per_m, sshape);
+    w.write("/scratch/mean_thrust_std_N_per_m", src.thrust_std_N_per_m, sshape);
+    w.write("/scratch/mean_horizontal_force_N_per_m", src.horizontal_force_N_per_m, sshape);
+    w.write("/scratch/mean_horizontal_force_std_N_per_m", src.horizontal_force_std_N_per_m, sshape);
+    w.write_int("/scratch/pooled", src.pooled,
+                std::vector<std::size_t>(sshape.begin() + 1, sshape.end()));
+    w.attribute("/scratch/mean_thrust_N_per_m", "dimensions", join(snames, ","));
+  }
+  if (scratch_source) w.attribute("/", "made_from", std::string("scratches (depth control), inverted"));
 
   w.attribute("/", "kind", std::string(surrogate_table_kind));
   w.attribute("/", "format_version", surrogate_table_format_version);
@@ -315,6 +341,24 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
   t.horizontal_ = field(horizontal_path);
   t.horizontal_std_ = field(horizontal_std_path);
 
+  if (r.exists("/scratch/depth_m")) {
+    ScratchSource src;
+    src.depth_m = r.read("/scratch/depth_m");
+    std::vector<std::size_t> sshape{src.depth_m.size()};
+    sshape.insert(sshape.end(), shape.begin() + 1, shape.end());
+    auto sfield = [&](const char* path) {
+      std::vector<std::size_t> s;
+      std::vector<double> v = r.read(path, &s);
+      if (s != sshape) throw bad(fmt::format("{} does not have the shape of /scratch/depth_m and the axes after force", path));
+      return v;
+    };
+    src.thrust_N_per_m = sfield("/scratch/mean_thrust_N_per_m");
+    src.thrust_std_N_per_m = sfield("/scratch/mean_thrust_std_N_per_m");
+    src.horizontal_force_N_per_m = sfield("/scratch/mean_horizontal_force_N_per_m");
+    src.horizontal_force_std_N_per_m = sfield("/scratch/mean_horizontal_force_std_N_per_m");
+    if (r.exists("/scratch/pooled")) src.pooled = r.read<std::int64_t>("/scratch/pooled");
+    t.scratch_source = std::move(src);
+  }
   const std::size_t n = t.cases_.size();
   if (r.exists("/cases/status")) {
     const auto status = r.read_strings("/cases/status");
@@ -327,7 +371,8 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
     const auto seeds = r.exists("/cases/seeds") ? r.read<std::int64_t>("/cases/seeds", &seed_shape) : std::vector<std::int64_t>{};
     const std::size_t n_seeds = seed_shape.size() == 2 ? seed_shape[1] : 0;
     const auto seed_stop = r.exists("/cases/seed_stop") ? r.read_strings("/cases/seed_stop") : std::vector<std::string>(n);
-    if (seed_stop.size() != n || reason.size() != n || wall.size() != n || tensile.size() != n || shear.size() != n ||
+    const auto notes = r.exists("/cases/note") ? r.read_strings("/cases/note") : std::vector<std::string>(n);
+    if (seed_stop.size() != n || notes.size() != n || reason.size() != n || wall.size() != n || tensile.size() != n || shear.size() != n ||
         (n_seeds > 0 && seed_shape[0] != n)) {
       throw bad("the /cases datasets do not all have one entry per grid point");
     }
@@ -341,6 +386,7 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
       c.tensile_cracks = tensile[i];
       c.shear_cracks = shear[i];
       c.seed_stop = seed_stop[i];
+      c.note = notes[i];
       for (std::size_t s = 0; s < n_seeds; ++s) {
         const auto v = seeds[i * n_seeds + s];
         // -1 pads a short row; any other value is a seed (those of 2^63 and up read back negative).

@@ -57,6 +57,8 @@ struct TableCase {
   std::int64_t shear_cracks = 0;     // mean number of bonds broken in shear
   std::string failure_reason;        // why it failed (empty when done)
   std::string seed_stop = {};        // adaptive seeds: "tolerance met" or "maximum reached"; empty: a fixed list
+  std::string note = {};             // what a reader should know of a done value (a table made from scratches:
+                                     // "the origin's line" below its shallowest scratch); empty: nothing
 };
 
 /// The four fields a case provides (SI; NaN where the case is missing).
@@ -65,6 +67,17 @@ struct CaseValues {
   double cut_depth_std_m = 0.0;
   double horizontal_force_N_per_m = 0.0;
   double horizontal_force_std_N_per_m = 0.0;
+};
+
+/// The scratches a table was made from (a table made from scratches, decision 105; absent for a
+/// table of force-controlled cuts): the depth axis, and over [depth, the table's axes after force]
+/// (row-major, NaN where a scratch failed) each scratch's mean thrust and horizontal force with
+/// their standard errors, and per column (the table's axes after force) how many scratches the
+/// monotone regression pooled. Stored under /scratch.
+struct ScratchSource {
+  std::vector<double> depth_m;
+  std::vector<double> thrust_N_per_m, thrust_std_N_per_m, horizontal_force_N_per_m, horizontal_force_std_N_per_m;
+  std::vector<std::int64_t> pooled;
 };
 
 class SurrogateTable;
@@ -124,6 +137,7 @@ class SurrogateTable {
   std::string code_version;      // of the code that made the cases (the DEM's cut_code_version; "" if unknown)
   std::string created_at;        // UTC time of making (set on write when empty)
   std::string source_name;       // file it was read from, for messages ("" when made in memory)
+  std::optional<ScratchSource> scratch_source;  // what a table made from scratches was inverted from
 
   // ---- files ---------------------------------------------------------------------------------
   /// Writes the table in the design's HDF5 format, atomically (h5::Writer).

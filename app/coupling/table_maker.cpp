@@ -18,7 +18,7 @@ TablePlan::TablePlan(dem::TableSweepSetup s)
     : sweep(std::move(s)),
       recipe(dem::table_recipe(sweep)),
       hash(recipe_hash(recipe)),
-      run_key(recipe_hash(recipe + "cut code " + std::string(dem::cut_code_version()) + "\n")) {}
+      run_key(recipe_hash(dem::table_runs_recipe(sweep) + "cut code " + std::string(dem::cut_code_version()) + "\n")) {}
 
 bool TablePlan::table_is_current() const { return table_file_hash(sweep.output) == hash; }
 

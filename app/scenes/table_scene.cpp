@@ -27,6 +27,11 @@ class TableScene : public Scene {
                          p.point_count(), p.adaptive.min, p.realisations, p.adaptive.relative_tolerance,
                          p.point_count() * static_cast<std::size_t>(p.adaptive.min), p.run_count(),
                          plan_.sweep.output.string(), plan_.hash);
+    if (plan_.sweep.from_scratches)
+      return fmt::format("table from scratches: {} scratch points (depth x speed x BHP) × {} realisation(s) = {} DEM "
+                         "scratches, each (speed, BHP) column inverted at {} forces -> {} (recipe {})",
+                         p.point_count(), p.realisations, p.run_count(), plan_.sweep.forces.size(),
+                         plan_.sweep.output.string(), plan_.hash);
     return fmt::format("table: {} grid points × {} realisation(s) = {} DEM cuts -> {} (recipe {})", p.point_count(),
                        p.realisations, p.run_count(), plan_.sweep.output.string(), plan_.hash);
   }
@@ -35,6 +40,7 @@ class TableScene : public Scene {
     summary.set("table_file", fs::absolute(plan_.sweep.output).lexically_normal().string());
     summary.set("recipe_hash", plan_.hash);
     summary.set("grid_points", plan_.sweep.plan.point_count());
+    summary.set("made_from", plan_.sweep.from_scratches ? "scratches" : "cuts");
     summary.set("runs_total", plan_.sweep.plan.run_count());
     const TableOutcome o = make_table(plan_, ctx);
     if (plan_.sweep.plan.adaptive.on() && fs::exists(plan_.sweep.output)) adaptive_seed_summary(summary);

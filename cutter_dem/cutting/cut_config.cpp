@@ -142,8 +142,7 @@ CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
   // cut is given, the forces are the output). Each reads only its own key; the other is an error.
   if (options.depth_set_by_caller) {
     for (const char* key : {"control", "depth", "force"})
-      if (ld.has(key)) ld.fail(key, "the scratch sweep sets the control and the depth of every case (from `depths`); "
-                                    "remove this key");
+      if (ld.has(key)) ld.fail(key, fmt::format("{}; remove this key", options.depth_set_by));
     s.control = CutControl::Depth;
     s.depth_of_cut = s.material.radius_min;  // a placeholder, replaced per case
     s.force = TimeProfile::constant(1.0);    // unused by a scratch

@@ -12,6 +12,8 @@ struct CutReadOptions {
   // cut is read as a scratch (control: depth) with a placeholder depth of R_min, and
   // loading.control, loading.depth and loading.force are refused, naming the key.
   bool depth_set_by_caller = false;
+  // Who sets it, for the message refusing those keys.
+  const char* depth_set_by = "the scratch sweep sets the control and the depth of every case (from `depths`)";
   // A table sweep replaces the force and the speed at each grid point: `specimen.size: auto` is
   // sized for these (its largest), N/m and m/s; 0: the cut's own loading.
   double size_for_force = 0.0;

@@ -34,6 +34,12 @@ CutFigures compute_cut_figures(const CutSeries& s, double distance, double depth
     f.mean_horizontal_force_stderr_N_per_m = h.stderr_;
     f.mean_vertical_force_N_per_m = mean_of(fv, d.start_index, fv.size());
     f.mean_vertical_force_stderr_N_per_m = batch_means(fv, d.start_index).stderr_;
+    std::vector<double> thrust = fv;
+    if (s.pressure_force_on_cutter_y_N_per_m.size() == s.force_vertical_N_per_m.size())
+      for (std::size_t i = 0; i < thrust.size(); ++i) thrust[i] += s.pressure_force_on_cutter_y_N_per_m[i + 1];
+    const SteadyStateEstimate th = batch_means(thrust, d.start_index);
+    f.mean_thrust_N_per_m = th.mean;
+    f.mean_thrust_stderr_N_per_m = th.stderr_;
   }
   if (depth_of_cut > 0) {  // intrinsic specific energy and drag ratio (Detournay & Defourny 1992), w = 1 m
     f.depth_of_cut_m = depth_of_cut;

@@ -118,6 +118,8 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
   sm.set("mean_horizontal_force_stderr_N_per_m", f.mean_horizontal_force_stderr_N_per_m);
   sm.set("mean_vertical_force_N_per_m", f.mean_vertical_force_N_per_m);
   sm.set("mean_vertical_force_stderr_N_per_m", f.mean_vertical_force_stderr_N_per_m);
+  sm.set("mean_thrust_N_per_m", f.mean_thrust_N_per_m);  // rock reaction + fluid push on the cutter
+  sm.set("mean_thrust_stderr_N_per_m", f.mean_thrust_stderr_N_per_m);
   sm.set("mse_Pa", f.mse_Pa);  // null when the cutter did not cut (the warning below)
   if (s.control == CutControl::Force && r.series.size() > 0) {
     if (const std::string why = cut_did_not_cut(f); !why.empty()) {

@@ -58,6 +58,11 @@ struct CutFigures {
   double mean_cut_depth_m = 0, mean_cut_depth_stderr_m = 0;  // steady window
   double mean_horizontal_force_N_per_m = 0, mean_horizontal_force_stderr_N_per_m = 0;
   double mean_vertical_force_N_per_m = 0, mean_vertical_force_stderr_N_per_m = 0;
+  // The thrust: the rock's upward push plus the fluid pressure's push on the cutter (+ up) over the
+  // same window — the downward force that holds the cutter there (cutter_load.hpp: F = F_c,y + P_y at
+  // rest). Under force control it is the applied force on average; in a scratch it is the force a
+  // force-controlled cut would need at that depth (the force axis of a table made from scratches).
+  double mean_thrust_N_per_m = 0, mean_thrust_stderr_N_per_m = 0;
   double steady_state_start_s = 0;
   std::size_t steady_batches = 0;
   double mse_Pa = 0;                            // (ME_h + ME_v) / (C̄ · distance cut)

@@ -14,6 +14,11 @@ struct RunRecord {
   double mean_cut_depth_stderr_m = 0.0;           // batch-means standard error
   double mean_horizontal_force_N_per_m = 0.0;
   double mean_horizontal_force_stderr_N_per_m = 0.0;
+  // The thrust: the downward force that holds the cutter where it cut (the rock's upward push plus
+  // the fluid pressure's push on the cutter, CutFigures::mean_thrust_N_per_m) — a scratch's output,
+  // about the applied force of a force-controlled run. NaN in a run stored before it was recorded.
+  double mean_thrust_N_per_m = 0.0;
+  double mean_thrust_stderr_N_per_m = 0.0;
   std::int64_t cracks_tensile = 0;
   std::int64_t cracks_shear = 0;
   double wall_seconds = 0.0;

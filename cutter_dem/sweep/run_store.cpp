@@ -90,6 +90,9 @@ std::optional<RunRecord> RunStore::load(std::size_t index) const {
   r.mean_cut_depth_stderr_m = num("mean_cut_depth_stderr_m");
   r.mean_horizontal_force_N_per_m = num("mean_horizontal_force_N_per_m");
   r.mean_horizontal_force_stderr_N_per_m = num("mean_horizontal_force_stderr_N_per_m");
+  auto num_or_nan = [&](const char* k) { return j.contains(k) ? num(k) : std::nan(""); };
+  r.mean_thrust_N_per_m = num_or_nan("mean_thrust_N_per_m");
+  r.mean_thrust_stderr_N_per_m = num_or_nan("mean_thrust_stderr_N_per_m");
   r.cracks_tensile = j.at("cracks_tensile").get<std::int64_t>();
   r.cracks_shear = j.at("cracks_shear").get<std::int64_t>();
   r.wall_seconds = num("wall_seconds");
@@ -109,6 +112,8 @@ void RunStore::save(const RunRecord& r) const {
                   {"mean_cut_depth_stderr_m", num(r.mean_cut_depth_stderr_m)},
                   {"mean_horizontal_force_N_per_m", num(r.mean_horizontal_force_N_per_m)},
                   {"mean_horizontal_force_stderr_N_per_m", num(r.mean_horizontal_force_stderr_N_per_m)},
+                  {"mean_thrust_N_per_m", num(r.mean_thrust_N_per_m)},
+                  {"mean_thrust_stderr_N_per_m", num(r.mean_thrust_stderr_N_per_m)},
                   {"cracks_tensile", r.cracks_tensile},
                   {"cracks_shear", r.cracks_shear},
                   {"wall_seconds", num(r.wall_seconds)},

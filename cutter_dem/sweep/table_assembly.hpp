@@ -19,4 +19,13 @@ namespace drillsim::dem {
 
 SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, const std::string& recipe);
 
+/// A table made from scratches (decision 105): the plan's first axis is the scratches' depth; each
+/// point's realisations are averaged as above (thrust and F_h), then each column (one value of
+/// every later axis) is inverted at the table's `forces` (scratch_inversion.hpp). The table's axes
+/// are force, then the plan's after depth; its scratch_source holds the scratches. A force above
+/// the column's deepest scratch is a failed case saying so; a column with a pending scratch stays
+/// pending; a failed scratch is left out of its column's inversion and named where a force fails.
+SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<double>& forces, const RunStore& store,
+                                      const std::string& recipe);
+
 }  // namespace drillsim::dem

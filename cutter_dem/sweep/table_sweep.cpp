@@ -10,7 +10,18 @@
 namespace drillsim::dem {
 
 std::string table_recipe(const TableSweepSetup& s) {
+  std::string r = table_runs_recipe(s);
+  if (s.from_scratches) {
+    r += "table force axis, inverted from the scratches:";
+    for (double f : s.forces) r += fmt::format(" {:.17g}", f);
+    r += "\n";
+  }
+  return r;
+}
+
+std::string table_runs_recipe(const TableSweepSetup& s) {
   std::string r = "drillsim surrogate table recipe v1\n";
+  if (s.from_scratches) r += "made from scratches (depth control)\n";
   r += cutting::cut_recipe(s.base);
   for (const auto& a : s.plan.axes) {
     r += fmt::format("axis {}:", a.name);
@@ -56,7 +67,10 @@ double expected_case_seconds(const TableSweepSetup& s, const SweepRun& run) {
 
 RunRecord run_table_case(const cutting::CutSetup& base, const SweepRun& run) {
   cutting::CutSetup s = base;
-  s.force = TimeProfile::constant(run.coords[0]);
+  if (base.control == cutting::CutControl::Depth)
+    s.depth_of_cut = run.coords[0];  // a scratch table's run: its depth of cut
+  else
+    s.force = TimeProfile::constant(run.coords[0]);
   s.speed = TimeProfile::constant(run.coords[1]);
   s.bhp = TimeProfile::constant(run.coords.size() > 2 ? run.coords[2] : 0.0);
   s.material.seed = run.seed;
@@ -70,6 +84,8 @@ RunRecord run_table_case(const cutting::CutSetup& base, const SweepRun& run) {
   rec.mean_cut_depth_stderr_m = f.mean_cut_depth_stderr_m;
   rec.mean_horizontal_force_N_per_m = f.mean_horizontal_force_N_per_m;
   rec.mean_horizontal_force_stderr_N_per_m = f.mean_horizontal_force_stderr_N_per_m;
+  rec.mean_thrust_N_per_m = f.mean_thrust_N_per_m;
+  rec.mean_thrust_stderr_N_per_m = f.mean_thrust_stderr_N_per_m;
   rec.cracks_tensile = f.cracks_tensile;
   rec.cracks_shear = f.cracks_shear;
   rec.particle_steps_per_second = res.particle_steps_per_second;

@@ -14,6 +14,11 @@ namespace drillsim::dem {
 struct TableSweepSetup {
   cutting::CutSetup base;            // every knob of the cut except F, V, P and the seed
   SweepPlan plan;                    // axes force_N_per_m, speed_m_per_s, bhp_Pa; realisations; seed
+  // A table made from scratches (`grid.depth`, decision 105): the runs are scratches (the base cut
+  // is depth-controlled) at the plan's first axis, `depth_m`; the table's force axis is `forces`,
+  // each column's depth and F_h at a thrust by the monotone inversion of scratch_inversion.hpp.
+  bool from_scratches = false;
+  std::vector<double> forces;        // N/m, the table's force axis (from_scratches only)
   std::filesystem::path output;      // the table file
   std::filesystem::path work_dir;    // finished runs (resume); empty: next to the output
 };
@@ -21,6 +26,13 @@ struct TableSweepSetup {
 /// The recipe: the base cut's canonical text (cut_recipe), the grid and the seeds. Its hash names
 /// the table; any change of any input changes it, and nothing else does.
 std::string table_recipe(const TableSweepSetup& s);
+/// The part of the recipe the runs depend on: the recipe without a scratch table's force axis (the
+/// inversion's grid), so that a new force axis re-inverts the stored scratches instead of rerunning
+/// them. For a table of force-controlled cuts it is the recipe.
+std::string table_runs_recipe(const TableSweepSetup& s);
+
+/// The axis name of a scratch table's runs.
+inline constexpr const char* scratch_depth_axis = "depth_m";
 
 /// The folder holding the finished runs of this recipe (work_dir, or "<output>.runs-<hash>").
 std::filesystem::path table_work_dir(const TableSweepSetup& s, const std::string& hash);

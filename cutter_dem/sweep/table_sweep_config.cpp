@@ -19,11 +19,22 @@ TableSweepSetup read_table_sweep(const Config& root) {
   }
   // The grid first: an auto-sized specimen (specimen.size: auto) is sized for its largest F and V.
   const Config grid = root.child("grid");
-  s.plan.axes.push_back({table_axis::force, read_grid(grid, "force", Quantity::ForcePerLength, Bounds::positive())});
+  // grid.depth: a table made from scratches (decision 105): the runs are scratches at these depths,
+  // and grid.force is the table's force axis, each column inverted (scratch_inversion.hpp).
+  s.from_scratches = grid.has("depth");
+  const std::vector<double> forces = read_grid(grid, "force", Quantity::ForcePerLength, Bounds::positive());
+  if (s.from_scratches) {
+    s.forces = forces;
+    s.plan.axes.push_back({scratch_depth_axis, read_grid(grid, "depth", Quantity::Length, Bounds::positive())});
+  } else {
+    s.plan.axes.push_back({table_axis::force, forces});
+  }
   s.plan.axes.push_back({table_axis::speed, read_grid(grid, "speed", Quantity::Speed, Bounds::positive())});
   cutting::CutReadOptions options;
-  options.size_for_force = s.plan.axes[0].max();
+  options.size_for_force = forces.back();
   options.size_for_speed = s.plan.axes[1].max();
+  options.depth_set_by_caller = s.from_scratches;
+  options.depth_set_by = "a table made from scratches (grid.depth) sets the control and the depth of every run";
   s.base = cutting::read_cut_setup(cut, options);
   s.plan.axes.push_back({table_axis::bhp, grid.has("bhp")
                                               ? read_grid(grid, "bhp", Quantity::Pressure, Bounds::non_negative())
@@ -31,9 +42,18 @@ TableSweepSetup read_table_sweep(const Config& root) {
   // Every grid point must be a cut the DEM can run: check the extremes now, before any work.
   for (double f : {s.plan.axes[0].min(), s.plan.axes[0].max()}) {
     cutting::CutSetup probe = s.base;
-    probe.force = TimeProfile::constant(f);
     probe.speed = TimeProfile::constant(s.plan.axes[1].min());
     probe.bhp = TimeProfile::constant(s.plan.axes[2].max());
+    if (s.from_scratches) {
+      probe.depth_of_cut = f;
+      try {
+        probe.validate();
+      } catch (const InputError& e) {
+        grid.fail("depth", fmt::format("the scratch at d = {:g} m cannot be run: {}", f, e.what()));
+      }
+      continue;
+    }
+    probe.force = TimeProfile::constant(f);
     try {
       probe.validate();
     } catch (const InputError& e) {

@@ -9,6 +9,11 @@
 //     force: {from: 0.25 MN/m, to: 2 MN/m, points: 4, spacing: log}
 //     speed: [1 m/s, 2 m/s, 4 m/s]
 //     bhp: [0 MPa, 20 MPa]
+//   # A table made from scratches (decision 105): the runs hold the cutter at each depth (the base
+//   # cut's loading has only speed and pressure), grid.force is the table's force axis, and each
+//   # (speed, pressure) column's depth and F_h at a thrust come from the scratches by monotone
+//   # inversion (scratch_inversion.hpp):
+//   #   depth: [1 mm, 2 mm, 3 mm]
 //   realisations: 1                               # specimen seeds per grid point, or adaptive:
 //   # realisations: {min: 2, max: 6, relative_tolerance: 0.1}   # add seeds until se/|mean| < 0.1
 //   seed: 1                                       # base seed the realisations' seeds derive from

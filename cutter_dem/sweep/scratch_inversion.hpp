@@ -1,0 +1,60 @@
+#pragma once
+// A force-indexed table column from scratches (docs/surrogate_table.md, "A table made from
+// scratches"; decision 105). The table the bit model reads gives the depth of cut and the
+// horizontal force at a thrust F (the downward force on the cutter); a scratch gives the thrust T
+// and the horizontal force at a depth d (T = the rock's upward push plus the fluid pressure's push
+// on the cutter, CutFigures::mean_thrust_N_per_m). Along one column of the grid (one speed, one
+// pressure) the scratches' T(d) is turned into d(F) by:
+//
+//   1. monotone regression: T must not fall as d grows (a deeper cut of the same rock cannot need
+//      less thrust; a fall between two depths is specimen scatter). Adjacent violators are pooled
+//      (the pool-adjacent-violators algorithm, Barlow et al. 1972, equal weights): a pool stands as
+//      one knot at its mean depth with its mean forces, so the knots rise strictly;
+//   2. the origin: T = 0 at d = 0 (a cutter without thrust does not cut); between the origin and
+//      the shallowest scratch T is taken linear in d, as in the ductile regime of Detournay &
+//      Defourny 1992 (F_v = ζ ε w d) — an assumption, flagged on every value it gives;
+//   3. linear interpolation between knots, inverted: at F, d and F_h from the two knots that
+//      bracket F. Standard errors: F_h's interpolated between the knots; d's is T's interpolated
+//      standard error over the local slope dT/dd.
+//
+// A force above the highest knot (the deepest scratch's T, after pooling) is beyond the sweep: the
+// cutter would cut deeper than any scratch says, and the point is reported as such (a failed case:
+// readers refuse or flag it) rather than extrapolated.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace drillsim::dem {
+
+/// One scratch's figures at depth d (SI, per unit width).
+struct ScratchPoint {
+  double depth_m = 0;
+  double thrust_N_per_m = 0, thrust_stderr_N_per_m = 0;
+  double horizontal_force_N_per_m = 0, horizontal_force_stderr_N_per_m = 0;
+};
+
+/// The column's knots after the monotone regression (the origin not included), and how many of
+/// the scratches were pooled with a neighbour.
+struct ScratchKnots {
+  std::vector<ScratchPoint> knots;  // strictly rising depth and thrust
+  int pooled = 0;                   // scratches merged into a pool of two or more
+};
+
+/// The monotone knots of one column's scratches (any order; NaN points are left out). Knots whose
+/// pooled thrust is not above zero are dropped (the origin is below them).
+ScratchKnots monotone_knots(std::vector<ScratchPoint> points);
+
+/// What the column says at a thrust: the depth and horizontal force with their standard
+/// errors, or (no value) the reason there is none.
+struct InvertedPoint {
+  bool ok = false;
+  std::string reason;               // when !ok
+  double depth_m = 0, depth_stderr_m = 0;
+  double horizontal_force_N_per_m = 0, horizontal_force_stderr_N_per_m = 0;
+  bool below_shallowest = false;    // between the origin and the shallowest knot: the assumed line, not a scratch
+};
+
+/// d(F) and F_h(F) at F > 0 on the knots (with the origin).
+InvertedPoint invert_at_force(const ScratchKnots& k, double thrust_N_per_m);
+
+}  // namespace drillsim::dem
