@@ -175,7 +175,7 @@ void BitModel::evaluate(const OperatingPoint& op, std::span<const double> forces
     const std::size_t off = all_off ? n : low_rings + high_rings;
     s.counts.off_table_queries += off;
     s.cutter_off_table_queries[sw.cutter] += off;
-    double off_torque = 0.0;
+    double off_torque = 0.0, sweep_torque = 0.0;
     double H = 0.0, dmax = 0.0, dsum = 0.0, osum = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t k = first + j;
@@ -187,6 +187,7 @@ void BitModel::evaluate(const OperatingPoint& op, std::span<const double> forces
       s.ring_depth_per_rev[k] += d * O;
       H += h * O;
       tob += h * O * rho[k];
+      sweep_torque += h * O * rho[k];
       if (some_off && (all_off || tab.low_speed_rings(k, k) + tab.high_speed_rings(k, k) > 0)) off_torque += h * O * rho[k];
       dmax = std::max(dmax, d);
       dsum += d * O;
@@ -194,6 +195,9 @@ void BitModel::evaluate(const OperatingPoint& op, std::span<const double> forces
     }
     if (!std::isfinite(H) || !std::isfinite(dsum)) explain_missing(op, e, forces);
     s.counts.off_table_power += std::abs(op.omega()) * off_torque;
+    if (f < tab.scratch_floor()) s.counts.below_scratch_power += std::abs(op.omega()) * sweep_torque;
+    if (tab.scratch_ceiling() > 0 && f > tab.scratch_ceiling())
+      s.counts.above_scratch_power += std::abs(op.omega()) * sweep_torque;
     if (dsum <= 0.0 && f > 0.0) below_threshold_sweeps[sw.cutter] += 1;
     s.sweep_tangential[e] = H;
     s.cutter_tangential[sw.cutter] += H;

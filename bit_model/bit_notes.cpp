@@ -89,6 +89,28 @@ BitNotes notes_for_point(BitModel& model, const OperatingPoint& op, const BitSta
         off_cutters.size(), M, off_cutters.empty() ? "" : " (" + cutter_list(off_cutters) + ")"));
   }
 
+  // ---- a table made from scratches: what its origin line carries ------------------------------
+  if (t0.table().scratch_source) {
+    summary.set("table_below_shallowest_scratch_queries", c.below_scratch_queries);
+    summary.set("table_below_shallowest_scratch_work_fraction", std::min(1.0, c.below_scratch_work_fraction()));
+    if (c.below_scratch_queries > 0)
+      notes.warnings.push_back(fmt::format(
+          "table made from scratches: {} of {} look-ups {} have a force per width below the shallowest scratch's "
+          "thrust ({} at this BHP), where the table is the line from the origin, an assumption and not a scratch; "
+          "{:.1f}% of the bit's work comes from them",
+          c.below_scratch_queries, c.queries, fig.counts_scope, mn_per_m(t0.scratch_floor()),
+          100.0 * c.below_scratch_work_fraction()));
+    summary.set("table_above_deepest_scratch_queries", c.above_scratch_queries);
+    summary.set("table_above_deepest_scratch_work_fraction", std::min(1.0, c.above_scratch_work_fraction()));
+    if (c.above_scratch_queries > 0)
+      notes.warnings.push_back(fmt::format(
+          "table made from scratches: {} of {} look-ups {} have a force per width above the deepest scratch's thrust "
+          "({} at this BHP), where the table holds that scratch's depth and F_h: a lower bound on the depth (the "
+          "cutter would cut deeper); {:.1f}% of the bit's work comes from them",
+          c.above_scratch_queries, c.queries, fig.counts_scope, mn_per_m(t0.scratch_ceiling()),
+          100.0 * c.above_scratch_work_fraction()));
+  }
+
   // ---- the cut threshold ---------------------------------------------------------------------
   const double threshold = model.cut_threshold(op);
   summary.set("table_cut_threshold_N_per_m", threshold);

@@ -23,6 +23,10 @@ void TableQueryCounts::add(const TableQueryCounts& o) {
   off_table_queries += o.off_table_queries;
   power += o.power;
   off_table_power += o.off_table_power;
+  below_scratch_queries += o.below_scratch_queries;
+  below_scratch_power += o.below_scratch_power;
+  above_scratch_queries += o.above_scratch_queries;
+  above_scratch_power += o.above_scratch_power;
 }
 
 CutterTable::CutterTable(SurrogateTable table, std::optional<double> back_rake, InterpolationScheme scheme,
@@ -75,6 +79,10 @@ void CutterTable::set_bhp(double P) {
       pchip_slopes(V_, &SH_[j * nV_], 1, &SMH_[j * nV_]);
     }
   }
+  const auto& src = table_.scratch_source;
+  const bool knots = src && fa_ == 0 && !src->knot_thrust_min_N_per_m.empty();
+  scratch_floor_ = knots ? scratch_knot_thrust_at(P, false) : 0.0;
+  scratch_ceiling_ = knots ? scratch_knot_thrust_at(P, true) : 0.0;
   bhp_ = P;
   have_bhp_ = true;
   omega_ = -1.0;  // ring slices are stale
@@ -160,9 +168,38 @@ double CutterTable::cut_threshold(std::size_t first, std::size_t last) const {
   return best;
 }
 
+double CutterTable::scratch_knot_thrust_at(double P, bool deepest) const {
+  const auto& src = table_.scratch_source;
+  const std::vector<double>& per_column = deepest ? src->knot_thrust_max_N_per_m : src->knot_thrust_min_N_per_m;
+  // The columns are the table's points at force index 0 (force is the first axis of such a table).
+  const std::size_t nP = pa_ ? table_.axes()[*pa_].size() : 1;
+  GridPosition pp;
+  if (pa_) pp = locate(table_.axes()[*pa_].values, P);
+  double out = deepest ? std::numeric_limits<double>::infinity() : 0.0;
+  for (std::size_t l = 0; l < nV_; ++l) {
+    std::vector<std::size_t> g(table_.axis_count(), 0);
+    g[va_] = l;
+    double f = 0.0;
+    if (pa_) {
+      g[*pa_] = pp.lo;
+      const double lo = per_column[table_.flat_index(g)];
+      g[*pa_] = std::min(pp.lo + 1, nP - 1);
+      const double hi = per_column[table_.flat_index(g)];
+      f = pp.side < 0 ? lo : pp.side > 0 ? hi : lo + pp.t * (hi - lo);  // the edge outside the axis
+    } else {
+      f = per_column[table_.flat_index(g)];
+    }
+    if (!std::isfinite(f)) continue;  // a column without knots (every scratch failed)
+    out = deepest ? std::min(out, f) : std::max(out, f);
+  }
+  return std::isfinite(out) ? out : 0.0;
+}
+
 ForceBasis CutterTable::force_basis(double f, std::size_t lookups, TableQueryCounts& counts, bool silent_clamp) const {
   ForceBasis b;
   counts.queries += lookups;
+  if (f < scratch_floor_) counts.below_scratch_queries += lookups;
+  if (scratch_ceiling_ > 0 && f > scratch_ceiling_) counts.above_scratch_queries += lookups;
   const double F0 = F_.front();
   if (f < F0) {
     // Below the table: the straight line from the origin (zero force, zero cut and drag).

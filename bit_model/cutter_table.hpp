@@ -44,10 +44,19 @@ struct TableQueryCounts {
   // outside the table: their ratio is the share of the bit's work that the table does not cover.
   double power = 0.0;            // W
   double off_table_power = 0.0;  // W
+  // A table made from scratches: look-ups below its shallowest scratch's thrust, which read the line
+  // from the origin (an assumption, not a scratch), and their share of the work (W).
+  std::size_t below_scratch_queries = 0;
+  double below_scratch_power = 0.0;
+  // ... and above its deepest scratch's thrust, which hold that scratch's values (a lower bound).
+  std::size_t above_scratch_queries = 0;
+  double above_scratch_power = 0.0;
   void add(const TableQueryCounts& o);
   std::size_t clamped() const { return clamped_speed_queries + clamped_force_queries + clamped_bhp_queries; }
   /// off_table_power / power (0 when the bit does no work).
   double off_table_work_fraction() const { return power > 0 ? off_table_power / power : 0.0; }
+  double below_scratch_work_fraction() const { return power > 0 ? below_scratch_power / power : 0.0; }
+  double above_scratch_work_fraction() const { return power > 0 ? above_scratch_power / power : 0.0; }
 };
 
 struct TableRangePolicy {
@@ -110,6 +119,12 @@ class CutterTable {
   double bhp_min() const;
   double bhp_max() const;
   bool clamp_allowed() const { return policy_.clamp; }
+  /// A table made from scratches: the thrust of its shallowest knot at the current BHP (N/m; the
+  /// largest over the table's speeds, interpolated linearly in BHP, the edge outside), below which
+  /// its values are the line from the origin; and of its deepest knot (the smallest over the
+  /// speeds), above which they hold that knot's. 0 for other tables.
+  double scratch_floor() const { return scratch_floor_; }
+  double scratch_ceiling() const { return scratch_ceiling_; }
   /// The cut threshold on rings first..last at the current speed and BHP (N/m): the lowest force per
   /// unit width above which the table cuts (a positive depth) at every tabulated force of some ring,
   /// linear from the last node that does not cut. 0 when every node cuts (and so the line from the
@@ -117,6 +132,7 @@ class CutterTable {
   double cut_threshold(std::size_t first, std::size_t last) const;
 
  private:
+  double scratch_knot_thrust_at(double P, bool deepest) const;
   SurrogateTable table_;
   std::optional<double> back_rake_;
   InterpolationScheme scheme_;
@@ -128,6 +144,7 @@ class CutterTable {
   double bhp_ = 0.0;
   bool have_bhp_ = false;
   int bhp_side_ = 0;
+  double scratch_floor_ = 0.0, scratch_ceiling_ = 0.0;
   double omega_ = -1.0;
   std::vector<double> SD_, SH_, SMD_, SMH_;  // BHP slice [nF][nV] and slopes along V
   std::vector<double> D_, H_, MD_, MH_;      // ring slices [K][nF] and slopes along F

@@ -141,18 +141,16 @@ TableCoverage table_coverage(const CutterTable& table, const TableQueries& asked
   c.policy = policy;
   c.force = axis_coverage(table_axis::force, asked.force_per_width, table.force_min(), table.force_max(), false,
                           policy.clamp, true);
-  if (const auto& src = table.table().scratch_source; src && !src->depth_m.empty()) {
-    // Each column's shallowest finite thrust ([depth, columns] row-major: the first depth that has one).
-    const std::size_t nd = src->depth_m.size(), columns = src->thrust_N_per_m.size() / nd;
-    QueryRange r;
-    for (std::size_t col = 0; col < columns; ++col)
-      for (std::size_t i = 0; i < nd; ++i)
-        if (const double f = src->thrust_N_per_m[i * columns + col]; std::isfinite(f)) {
-          r.add(f);
-          break;
-        }
-    if (!r.empty()) c.shallowest_thrust = r;
+  if (const auto& src = table.table().scratch_source; src && !src->knot_thrust_min_N_per_m.empty()) {
+    QueryRange lo, hi;
+    for (double f : src->knot_thrust_min_N_per_m)
+      if (std::isfinite(f)) lo.add(f);
+    for (double f : src->knot_thrust_max_N_per_m)
+      if (std::isfinite(f)) hi.add(f);
+    if (!lo.empty()) c.shallowest_thrust = lo;
+    if (!hi.empty()) c.deepest_thrust = hi;
   }
+
   c.speed = axis_coverage(table_axis::speed, asked.speed, table.speed_min(), table.speed_max(), policy.low_speed_clamp,
                           policy.clamp, false);
   if (table.has_bhp_axis()) {
@@ -191,12 +189,15 @@ std::string coverage_verdict(const TableCoverage& c) {
 std::vector<std::string> coverage_lines(const TableCoverage& c) {
   std::vector<std::string> out;
   for (const AxisCoverage* a : {&c.force, &c.speed, &c.bhp}) out.push_back(axis_line(*a, c.policy));
-  if (c.shallowest_thrust.has_value())
+  if (c.shallowest_thrust.has_value() && c.deepest_thrust.has_value())
     out.push_back(fmt::format("made from scratches: below the shallowest scratch's thrust ({:.3g} .. {:.3g} MN/m over "
-                              "the table's speeds and BHPs) it reads the line from the origin, not a measurement; "
-                              "forces asked down to {:.3g} MN/m",
+                              "the table's speeds and BHPs) it is the line from the origin, not a measurement; above "
+                              "the deepest's ({:.3g} .. {:.3g} MN/m) it holds that scratch's depth, a lower bound; "
+                              "forces asked {:.3g} .. {:.3g} MN/m",
                               c.shallowest_thrust->min * 1e-6, c.shallowest_thrust->max * 1e-6,
-                              c.force.asked.empty() ? 0.0 : c.force.asked.min * 1e-6));
+                              c.deepest_thrust->min * 1e-6, c.deepest_thrust->max * 1e-6,
+                              c.force.asked.empty() ? 0.0 : c.force.asked.min * 1e-6,
+                              c.force.asked.empty() ? 0.0 : c.force.asked.max * 1e-6));
   out.push_back(coverage_verdict(c));
   return out;
 }

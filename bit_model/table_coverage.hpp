@@ -73,6 +73,7 @@ struct TableCoverage {
   // A table made from scratches: the range over its columns of the shallowest scratch's thrust (N/m),
   // below which its values are the origin's line.
   std::optional<QueryRange> shallowest_thrust;
+  std::optional<QueryRange> deepest_thrust;  // and of the deepest, above which it holds that scratch's values
   bool any_clamped() const;
   bool any_error() const;
 };

@@ -262,6 +262,9 @@ void SurrogateTable::write(const fs::path& file) const {
     w.write_int("/scratch/pooled", src.pooled,
                 std::vector<std::size_t>(sshape.begin() + 1, sshape.end()));
     w.attribute("/scratch/mean_thrust_N_per_m", "dimensions", join(snames, ","));
+    const std::vector<std::size_t> cshape(sshape.begin() + 1, sshape.end());
+    w.write("/scratch/knot_thrust_min_N_per_m", src.knot_thrust_min_N_per_m, cshape);
+    w.write("/scratch/knot_thrust_max_N_per_m", src.knot_thrust_max_N_per_m, cshape);
   }
   if (scratch_source) w.attribute("/", "made_from", std::string("scratches (depth control), inverted"));
 
@@ -357,6 +360,10 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
     src.horizontal_force_N_per_m = sfield("/scratch/mean_horizontal_force_N_per_m");
     src.horizontal_force_std_N_per_m = sfield("/scratch/mean_horizontal_force_std_N_per_m");
     if (r.exists("/scratch/pooled")) src.pooled = r.read<std::int64_t>("/scratch/pooled");
+    if (r.exists("/scratch/knot_thrust_min_N_per_m")) {
+      src.knot_thrust_min_N_per_m = r.read("/scratch/knot_thrust_min_N_per_m");
+      src.knot_thrust_max_N_per_m = r.read("/scratch/knot_thrust_max_N_per_m");
+    }
     t.scratch_source = std::move(src);
   }
   const std::size_t n = t.cases_.size();

@@ -78,6 +78,10 @@ struct ScratchSource {
   std::vector<double> depth_m;
   std::vector<double> thrust_N_per_m, thrust_std_N_per_m, horizontal_force_N_per_m, horizontal_force_std_N_per_m;
   std::vector<std::int64_t> pooled;
+  // Per column: the thrust of the shallowest and of the deepest knot after the monotone regression
+  // (N/m; NaN where the column has none). Below the first the table is the origin's line; above the
+  // second it holds the deepest knot's values (both noted on the cases; cutter_table.hpp counts them).
+  std::vector<double> knot_thrust_min_N_per_m, knot_thrust_max_N_per_m;
 };
 
 class SurrogateTable;

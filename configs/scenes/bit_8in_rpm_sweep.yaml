@@ -3,7 +3,7 @@
 # shipped DEM table (see bit_8in_carthage.yaml). The table's speeds stop at 1.5 m/s: the gauge cutters
 # pass it above ~130 rpm, so the sweep runs with clamping (`drillsim info` on this scene says how far).
 scene: bit
-table: ../../tables/carthage_coarse.h5
+table: ../../tables/carthage_scratch.h5
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: 80 kN

@@ -3,7 +3,7 @@
 # `drillsim info` on this scene: the settled share loads the gauge cutters up to ~4 MN/m at 200 kN,
 # far above the table's 0.8 MN/m, so the sweep runs with clamping (counted and warned per point range).
 scene: bit
-table: ../../tables/carthage_coarse.h5
+table: ../../tables/carthage_scratch.h5
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: {from: 5 kN, to: 200 kN, points: 40}

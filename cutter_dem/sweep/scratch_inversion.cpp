@@ -66,10 +66,12 @@ InvertedPoint invert_at_force(const ScratchKnots& k, double f) {
   }
   const ScratchPoint& deepest = k.knots.back();
   if (f > deepest.thrust_N_per_m) {
-    out.reason = fmt::format(
-        "F = {:.4g} N/m is above the largest thrust of the scratches at this speed and pressure ({:.4g} N/m "
-        "at d = {:.4g} m, after the monotone regression): the cutter would cut deeper than the deepest scratch",
-        f, deepest.thrust_N_per_m, deepest.depth_m);
+    out.ok = true;
+    out.above_deepest = true;
+    out.depth_m = deepest.depth_m;
+    out.depth_stderr_m = 0.0;  // not an estimate of the depth at f: a bound, said by above_deepest
+    out.horizontal_force_N_per_m = deepest.horizontal_force_N_per_m;
+    out.horizontal_force_stderr_N_per_m = deepest.horizontal_force_stderr_N_per_m;
     return out;
   }
   const ScratchPoint origin{};  // F = 0 at d = 0, exactly

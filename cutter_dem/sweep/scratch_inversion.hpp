@@ -18,8 +18,9 @@
 //      standard error over the local slope dT/dd.
 //
 // A force above the highest knot (the deepest scratch's T, after pooling) is beyond the sweep: the
-// cutter would cut deeper than any scratch says, and the point is reported as such (a failed case:
-// readers refuse or flag it) rather than extrapolated.
+// cutter would cut deeper than any scratch says. The point holds the deepest knot's depth and F_h
+// (a lower bound on the depth; nothing is extrapolated) and says so (`above_deepest`), so that the
+// bit model can count the look-ups that read it (decision 106).
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,9 +53,10 @@ struct InvertedPoint {
   double depth_m = 0, depth_stderr_m = 0;
   double horizontal_force_N_per_m = 0, horizontal_force_stderr_N_per_m = 0;
   bool below_shallowest = false;    // between the origin and the shallowest knot: the assumed line, not a scratch
+  bool above_deepest = false;       // above the deepest knot: its values held (the cutter would cut deeper)
 };
 
-/// d(F) and F_h(F) at F > 0 on the knots (with the origin).
+/// d(F) and F_h(F) at F > 0 on the knots (with the origin); not ok only when there is no knot.
 InvertedPoint invert_at_force(const ScratchKnots& k, double thrust_N_per_m);
 
 }  // namespace drillsim::dem

@@ -115,6 +115,8 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
   src.horizontal_force_N_per_m.assign(plan.point_count(), nan);
   src.horizontal_force_std_N_per_m.assign(plan.point_count(), nan);
   src.pooled.assign(columns, 0);
+  src.knot_thrust_min_N_per_m.assign(columns, nan);
+  src.knot_thrust_max_N_per_m.assign(columns, nan);
   for (std::size_t c = 0; c < columns; ++c) {
     // Row-major over [depth, rest]: point (i, c) is i * columns + c.
     std::vector<ScratchPoint> points;
@@ -145,6 +147,10 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
     if (pending) continue;  // the column's forces stay pending until every scratch is in
     const ScratchKnots knots = monotone_knots(points);
     src.pooled[c] = knots.pooled;
+    if (!knots.knots.empty()) {
+      src.knot_thrust_min_N_per_m[c] = knots.knots.front().thrust_N_per_m;
+      src.knot_thrust_max_N_per_m[c] = knots.knots.back().thrust_N_per_m;
+    }
     for (std::size_t j = 0; j < nf; ++j) {
       const std::size_t flat = j * columns + c;  // [force, rest]
       const InvertedPoint q = invert_at_force(knots, forces[j]);
@@ -157,10 +163,16 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
       }
       // A failed scratch leaves its column usable where the others bracket the force: said, not refused.
       info.status = CaseStatus::done;
+      std::string note;
+      if (q.above_deepest)
+        note = fmt::format("above the deepest scratch's thrust ({:.4g} N/m at d = {:.4g} m): its depth and F_h held, a "
+                           "lower bound (the cutter would cut deeper)", knots.knots.back().thrust_N_per_m,
+                           knots.knots.back().depth_m);
       if (q.below_shallowest)
-        info.note = fmt::format("below the shallowest scratch (thrust {:.4g} N/m at d = {:.4g} m): the line from the "
-                                "origin, not measured", knots.knots.front().thrust_N_per_m,
-                                knots.knots.front().depth_m);
+        note = fmt::format("below the shallowest scratch (thrust {:.4g} N/m at d = {:.4g} m): the line from the origin, "
+                           "not measured", knots.knots.front().thrust_N_per_m, knots.knots.front().depth_m);
+      if (!failures.empty()) note += (note.empty() ? "" : "; ") + failures;
+      info.note = note;
       table.set_case(flat,
                      CaseValues{q.depth_m, q.depth_stderr_m, q.horizontal_force_N_per_m, q.horizontal_force_stderr_N_per_m},
                      info);

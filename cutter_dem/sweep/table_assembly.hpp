@@ -23,8 +23,9 @@ SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, cons
 /// point's realisations are averaged as above (thrust and F_h), then each column (one value of
 /// every later axis) is inverted at the table's `forces` (scratch_inversion.hpp). The table's axes
 /// are force, then the plan's after depth; its scratch_source holds the scratches. A force above
-/// the column's deepest scratch is a failed case saying so; a column with a pending scratch stays
-/// pending; a failed scratch is left out of its column's inversion and named where a force fails.
+/// the column's deepest scratch holds its values and a force below the shallowest reads the origin's
+/// line, each case noting it (TableCase::note); a column with a pending scratch stays pending; a
+/// failed scratch is left out of its column's inversion and named in the notes.
 SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<double>& forces, const RunStore& store,
                                       const std::string& recipe);
 

@@ -107,11 +107,13 @@ TEST(DrillScene, QuickstartKeepsItsFiguresWithAndWithoutTheTool) {
   auto expect_within = [&](const char* key, double pinned, double relative) {
     EXPECT_NEAR(summary.number(key), pinned, relative * std::abs(pinned)) << key;
   };
-  expect_within("mean_rop_m_per_h", 0.720617, 1e-2);
-  expect_within("wob_mean_N", 79999.04, 2e-4);
-  expect_within("wob_amplitude_N", 21285.92, 1.6e-2);
-  expect_within("vard_transmissibility", 0.709531, 1.6e-2);
-  expect_within("stick_slip_severity", 0.0474690, 6e-3);
-  expect_within("without_vard_mean_rop_m_per_h", 0.431008, 2e-4);
+  // Pinned on the shipped table made from scratches (tables/carthage_scratch.h5, decision 106; the
+  // figures of the earlier table, carthage_coarse.h5, were ROP 0.7206 / 0.4310 m/h).
+  expect_within("mean_rop_m_per_h", 35.63228, 1e-2);
+  expect_within("wob_mean_N", 80001.42, 2e-4);
+  expect_within("wob_amplitude_N", 20973.46, 1.6e-2);
+  expect_within("vard_transmissibility", 0.699115, 1.6e-2);
+  expect_within("stick_slip_severity", 0.0721388, 6e-3);
+  expect_within("without_vard_mean_rop_m_per_h", 35.71757, 2e-4);
   expect_within("without_vard_wob_mean_N", 80000.0, 2e-4);
 }

@@ -46,11 +46,12 @@ fs::path scene_without_table(const fs::path& dir) {
 }  // namespace
 
 TEST(SceneInfo, BitSceneWhoseRangeLiesInsideTheDemTableIsCovered) {
-  // f = 20 kN / 3 / 13 mm = 0.51 MN/m, V = 0.55-1.34 m/s, BHP 20 MPa: inside 0.05-0.8 MN/m, 0.5-1.5 m/s, 0-40 MPa.
+  // f = 20 kN / 3 / 13 mm = 0.51 MN/m, V = 1.1-2.7 m/s at 240 rpm, BHP 20 MPa: inside the shipped scratch
+  // table's 0.02-1 MN/m, 1-3.5 m/s, 5-45 MPa.
   const fs::path scene = scene_without_table(scratch("covered"));
-  const auto r = run_drillsim("info " + scene.string());
+  const auto r = run_drillsim("info " + scene.string() + " --set operating.rpm=240");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "carthage_coarse.h5")) << r.output;  // the default table is the DEM's
+  EXPECT_TRUE(contains(r.output, "carthage_scratch.h5")) << r.output;  // the default table is the DEM's
   EXPECT_TRUE(contains(r.output, "table kind: dem")) << r.output;
   for (const char* axis : {"force per width", "cutter speed", "BHP  "})
     EXPECT_TRUE(contains(line_with(r.output, axis), ": inside")) << axis << "\n" << r.output;
@@ -77,10 +78,12 @@ TEST(SceneInfo, DrillSceneReportsWhatItsResponseSurfaceAsksOfTheTable) {
   const auto r = run_drillsim("info " + kScenes + "quickstart.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "the response surface (41 WOB x 30 rpm points at the BHP)")) << r.output;
-  EXPECT_TRUE(contains(r.output, "carthage_coarse.h5")) << r.output;
-  // 12-300 rpm against a table of 0.5-1.5 m/s: the near-axis rings below, the gauge above (clamp: true).
+  EXPECT_TRUE(contains(r.output, "carthage_scratch.h5")) << r.output;
+  // 12-300 rpm against a table of 1-3.5 m/s: the near-axis rings below (read at 1 m/s, counted).
   const std::string speed = line_with(r.output, "cutter speed");
-  EXPECT_TRUE(contains(speed, "BELOW by") && contains(speed, "ABOVE by")) << r.output;
+  EXPECT_TRUE(contains(speed, "BELOW by")) << r.output;
+  // A table made from scratches says where its values are the origin's line or a held scratch.
+  EXPECT_TRUE(contains(r.output, "made from scratches: below the shallowest scratch's thrust")) << r.output;
   EXPECT_TRUE(contains(r.output, "clamped look-ups: yes (")) << r.output;
   EXPECT_TRUE(contains(line_with(r.output, "BHP  "), "asked 30.3 .. 30.3 MPa")) << r.output;
 }
@@ -99,7 +102,7 @@ TEST(OneAnswerPerQuestion, BitSceneWithoutATableRunsOnTheDemTable) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = summary_of(d / "out");
   EXPECT_EQ(s.at("table_kind"), "dem");
-  EXPECT_TRUE(contains(s.at("table").get<std::string>(), "carthage_coarse.h5")) << s.at("table");
+  EXPECT_TRUE(contains(s.at("table").get<std::string>(), "carthage_scratch.h5")) << s.at("table");
   EXPECT_FALSE(contains(r.output, "SYNTHETIC")) << r.output;
 }
 

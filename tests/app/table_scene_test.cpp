@@ -196,3 +196,30 @@ TEST(ShippedTable, HoldsTheRecipeOfItsScene) {
       << "the shipped table holds recipe " << t.recipe_hash << "; the scene says: " << r.output;
   EXPECT_EQ(t.cases_failed(), 0u) << "the shipped table has failed cases";
 }
+
+// The shipped table made from scratches (decision 106) is what its scene makes, and keeps the
+// scratches it was inverted from; every value it holds that no scratch brackets says so.
+TEST(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
+  const std::string scene = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/table_carthage_scratch.yaml";
+  const auto r = run_drillsim("validate " + scene);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const SurrogateTable t = SurrogateTable::read(std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch.h5");
+  EXPECT_NE(r.output.find("(recipe " + t.recipe_hash + ")"), std::string::npos)
+      << "the shipped table holds recipe " << t.recipe_hash << "; the scene says: " << r.output;
+  EXPECT_EQ(t.cases_failed(), 0u);
+  ASSERT_TRUE(t.scratch_source.has_value());
+  EXPECT_EQ(t.scratch_source->depth_m.size(), 3u);
+  // Depth does not fall as the force rises along any column (the inversion is monotone by construction).
+  const std::size_t nF = t.axis(drillsim::table_axis::force).size(), columns = t.case_count() / nF;
+  for (std::size_t c = 0; c < columns; ++c)
+    for (std::size_t j = 1; j < nF; ++j)
+      EXPECT_GE(t.values(j * columns + c).cut_depth_m, t.values((j - 1) * columns + c).cut_depth_m) << c << " " << j;
+  // A value below the column's shallowest scratch thrust or above its deepest's carries a note.
+  for (std::size_t c = 0; c < columns; ++c) {
+    const double lo = t.scratch_source->knot_thrust_min_N_per_m[c], hi = t.scratch_source->knot_thrust_max_N_per_m[c];
+    for (std::size_t j = 0; j < nF; ++j) {
+      const double f = t.axis(drillsim::table_axis::force).values[j];
+      if (f < lo || f > hi) EXPECT_FALSE(t.case_info(j * columns + c).note.empty()) << c << " " << j;
+    }
+  }
+}

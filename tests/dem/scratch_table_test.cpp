@@ -60,12 +60,16 @@ TEST(ScratchInversion, AFallOfThrustWithDepthIsPooledSoTheDepthRisesWithForce) {
   }
 }
 
-TEST(ScratchInversion, AForceAboveTheDeepestScratchIsSaidNotExtrapolated) {
+TEST(ScratchInversion, AForceAboveTheDeepestScratchHoldsItsValuesAndSaysSoNotExtrapolated) {
   const ScratchKnots k = monotone_knots({scratch(1e-3, 100e3, 150e3), scratch(3e-3, 300e3, 400e3)});
-  const InvertedPoint q = invert_at_force(k, 301e3);
-  EXPECT_FALSE(q.ok);
-  EXPECT_NE(q.reason.find("deeper than the deepest scratch"), std::string::npos) << q.reason;
-  EXPECT_TRUE(invert_at_force(k, 300e3).ok);  // the deepest scratch itself
+  for (double f : {301e3, 1e6}) {
+    const InvertedPoint q = invert_at_force(k, f);
+    ASSERT_TRUE(q.ok);
+    EXPECT_TRUE(q.above_deepest);
+    EXPECT_DOUBLE_EQ(q.depth_m, 3e-3);  // held, not extrapolated
+    EXPECT_DOUBLE_EQ(q.horizontal_force_N_per_m, 400e3);
+  }
+  EXPECT_FALSE(invert_at_force(k, 300e3).above_deepest);  // the deepest scratch itself
 }
 
 TEST(ScratchInversion, DepthErrorIsTheThrustErrorOverTheSlope) {
@@ -125,10 +129,12 @@ TEST(ScratchTable, EachColumnIsInvertedAtTheForceAxisAndTheFileKeepsTheScratches
     EXPECT_NEAR(t.values(f).horizontal_force_N_per_m, forces[j] / 0.6, 1e-6);
   }
   // 30 MPa: k = 120 MN/m per m; the 2 and 4 mm scratches (240 and 180 kN/m) pool at 3 mm / 210 kN/m,
-  // so 300 kN/m is beyond the sweep (a failed case saying so) and 200 kN/m lies on the pool's segment.
+  // so 300 kN/m is beyond the sweep (the pool's values held, said in the note) and 200 kN/m lies on
+  // the pool's segment.
   const std::size_t beyond = t.flat_index({3, 0, 1});
-  EXPECT_TRUE(t.is_missing(beyond));
-  EXPECT_NE(t.case_info(beyond).failure_reason.find("deeper than the deepest scratch"), std::string::npos);
+  ASSERT_FALSE(t.is_missing(beyond));
+  EXPECT_DOUBLE_EQ(t.values(beyond).cut_depth_m, 3e-3);
+  EXPECT_NE(t.case_info(beyond).note.find("the cutter would cut deeper"), std::string::npos) << t.case_info(beyond).note;
   const std::size_t on_pool = t.flat_index({2, 0, 1});
   ASSERT_FALSE(t.is_missing(on_pool));
   EXPECT_NEAR(t.values(on_pool).cut_depth_m, 1e-3 + (200e3 - 120e3) / (210e3 - 120e3) * 2e-3, 1e-12);
@@ -142,6 +148,8 @@ TEST(ScratchTable, EachColumnIsInvertedAtTheForceAxisAndTheFileKeepsTheScratches
   EXPECT_DOUBLE_EQ(back.scratch_source->thrust_N_per_m[2 * 2 + 1], 120e6 * 1.5e-3);  // d = 4 mm, 30 MPa
   EXPECT_EQ(back.scratch_source->pooled[1], 2);
   EXPECT_EQ(back.scratch_source->pooled[0], 0);
+  EXPECT_DOUBLE_EQ(back.scratch_source->knot_thrust_max_N_per_m[1], 210e3);  // the pool, 30 MPa
+  EXPECT_DOUBLE_EQ(back.scratch_source->knot_thrust_min_N_per_m[0], 80e3);   // 1 mm at 10 MPa
   EXPECT_FALSE(back.is_missing(on_pool));
   // Below the shallowest scratch (10 MPa: 80 kN/m at 1 mm) a value is the origin's line, and says so.
   EXPECT_NE(back.case_info(t.flat_index({0, 0, 0})).note.find("not measured"), std::string::npos);
