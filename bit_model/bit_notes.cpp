@@ -96,9 +96,10 @@ BitNotes notes_for_point(BitModel& model, const OperatingPoint& op, const BitSta
     if (c.below_scratch_queries > 0)
       notes.warnings.push_back(fmt::format(
           "table made from scratches: {} of {} look-ups {} have a force per width below the shallowest scratch's "
-          "thrust ({} at this BHP), where the table is the line from the origin, an assumption and not a scratch; "
-          "{:.1f}% of the bit's work comes from them",
+          "thrust ({} at this BHP), where the table is extrapolated below its scratches (rule '{}'), an assumption "
+          "and not a scratch; {:.1f}% of the bit's work comes from them",
           c.below_scratch_queries, c.queries, fig.counts_scope, mn_per_m(t0.scratch_floor()),
+          t0.table().scratch_source->below_shallowest_rule,
           100.0 * c.below_scratch_work_fraction()));
     summary.set("table_above_deepest_scratch_queries", c.above_scratch_queries);
     summary.set("table_above_deepest_scratch_work_fraction", std::min(1.0, c.above_scratch_work_fraction()));

@@ -148,6 +148,7 @@ TableCoverage table_coverage(const CutterTable& table, const TableQueries& asked
     for (double f : src->knot_thrust_max_N_per_m)
       if (std::isfinite(f)) hi.add(f);
     if (!lo.empty()) c.shallowest_thrust = lo;
+    c.below_rule = src->below_shallowest_rule;
     if (!hi.empty()) c.deepest_thrust = hi;
   }
 
@@ -191,10 +192,10 @@ std::vector<std::string> coverage_lines(const TableCoverage& c) {
   for (const AxisCoverage* a : {&c.force, &c.speed, &c.bhp}) out.push_back(axis_line(*a, c.policy));
   if (c.shallowest_thrust.has_value() && c.deepest_thrust.has_value())
     out.push_back(fmt::format("made from scratches: below the shallowest scratch's thrust ({:.3g} .. {:.3g} MN/m over "
-                              "the table's speeds and BHPs) it is the line from the origin, not a measurement; above "
+                              "the table's speeds and BHPs) it is extrapolated (rule '{}'), not a measurement; above "
                               "the deepest's ({:.3g} .. {:.3g} MN/m) it holds that scratch's depth, a lower bound; "
                               "forces asked {:.3g} .. {:.3g} MN/m",
-                              c.shallowest_thrust->min * 1e-6, c.shallowest_thrust->max * 1e-6,
+                              c.shallowest_thrust->min * 1e-6, c.shallowest_thrust->max * 1e-6, c.below_rule,
                               c.deepest_thrust->min * 1e-6, c.deepest_thrust->max * 1e-6,
                               c.force.asked.empty() ? 0.0 : c.force.asked.min * 1e-6,
                               c.force.asked.empty() ? 0.0 : c.force.asked.max * 1e-6));

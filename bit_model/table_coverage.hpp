@@ -73,7 +73,8 @@ struct TableCoverage {
   // A table made from scratches: the range over its columns of the shallowest scratch's thrust (N/m),
   // below which its values are the origin's line.
   std::optional<QueryRange> shallowest_thrust;
-  std::optional<QueryRange> deepest_thrust;  // and of the deepest, above which it holds that scratch's values
+  std::optional<QueryRange> deepest_thrust;
+  std::string below_rule;  // the table's rule below the shallowest scratch  // and of the deepest, above which it holds that scratch's values
   bool any_clamped() const;
   bool any_error() const;
 };

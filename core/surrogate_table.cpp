@@ -265,6 +265,7 @@ void SurrogateTable::write(const fs::path& file) const {
     const std::vector<std::size_t> cshape(sshape.begin() + 1, sshape.end());
     w.write("/scratch/knot_thrust_min_N_per_m", src.knot_thrust_min_N_per_m, cshape);
     w.write("/scratch/knot_thrust_max_N_per_m", src.knot_thrust_max_N_per_m, cshape);
+    w.attribute("/scratch/depth_m", "below_shallowest", src.below_shallowest_rule);
   }
   if (scratch_source) w.attribute("/", "made_from", std::string("scratches (depth control), inverted"));
 
@@ -360,6 +361,8 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
     src.horizontal_force_N_per_m = sfield("/scratch/mean_horizontal_force_N_per_m");
     src.horizontal_force_std_N_per_m = sfield("/scratch/mean_horizontal_force_std_N_per_m");
     if (r.exists("/scratch/pooled")) src.pooled = r.read<std::int64_t>("/scratch/pooled");
+    if (r.has_attribute("/scratch/depth_m", "below_shallowest"))
+      src.below_shallowest_rule = r.attribute_string("/scratch/depth_m", "below_shallowest");
     if (r.exists("/scratch/knot_thrust_min_N_per_m")) {
       src.knot_thrust_min_N_per_m = r.read("/scratch/knot_thrust_min_N_per_m");
       src.knot_thrust_max_N_per_m = r.read("/scratch/knot_thrust_max_N_per_m");

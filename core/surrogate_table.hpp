@@ -82,6 +82,7 @@ struct ScratchSource {
   // (N/m; NaN where the column has none). Below the first the table is the origin's line; above the
   // second it holds the deepest knot's values (both noted on the cases; cutter_table.hpp counts them).
   std::vector<double> knot_thrust_min_N_per_m, knot_thrust_max_N_per_m;
+  std::string below_shallowest_rule;  // how the table goes below the shallowest knot: "extend" or "origin"
 };
 
 class SurrogateTable;

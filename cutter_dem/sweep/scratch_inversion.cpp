@@ -58,7 +58,9 @@ ScratchKnots monotone_knots(std::vector<ScratchPoint> points) {
   return out;
 }
 
-InvertedPoint invert_at_force(const ScratchKnots& k, double f) {
+const char* to_string(BelowShallowest r) { return r == BelowShallowest::extend ? "extend" : "origin"; }
+
+InvertedPoint invert_at_force(const ScratchKnots& k, double f, BelowShallowest below) {
   InvertedPoint out;
   if (k.knots.empty()) {
     out.reason = "no scratch of this column has a positive thrust";
@@ -73,6 +75,32 @@ InvertedPoint invert_at_force(const ScratchKnots& k, double f) {
     out.horizontal_force_N_per_m = deepest.horizontal_force_N_per_m;
     out.horizontal_force_stderr_N_per_m = deepest.horizontal_force_stderr_N_per_m;
     return out;
+  }
+  const ScratchPoint& first = k.knots.front();
+  if (f < first.thrust_N_per_m && below == BelowShallowest::extend && k.knots.size() >= 2) {
+    // The two shallowest knots' line, continued down (decision 107).
+    const ScratchPoint& second = k.knots[1];
+    const double slope = (second.thrust_N_per_m - first.thrust_N_per_m) / (second.depth_m - first.depth_m);
+    const double t_zero = first.thrust_N_per_m - slope * first.depth_m;  // T* (N/m), zero depth
+    if (t_zero > 0) {
+      out.ok = true;
+      out.below_shallowest = true;
+      // F_h along the same line, as a function of the thrust.
+      auto fh_at = [&](double thrust) {
+        const double u = (thrust - first.thrust_N_per_m) / (second.thrust_N_per_m - first.thrust_N_per_m);
+        return std::max(0.0, lerp(first.horizontal_force_N_per_m, second.horizontal_force_N_per_m, u));
+      };
+      if (f <= t_zero) {  // riding: no depth, friction
+        out.depth_m = 0.0;
+        out.horizontal_force_N_per_m = f * fh_at(t_zero) / t_zero;
+      } else {
+        out.depth_m = first.depth_m + (f - first.thrust_N_per_m) / slope;
+        out.horizontal_force_N_per_m = fh_at(f);
+      }
+      out.depth_stderr_m = first.thrust_stderr_N_per_m / slope;
+      out.horizontal_force_stderr_N_per_m = first.horizontal_force_stderr_N_per_m;
+      return out;
+    }
   }
   const ScratchPoint origin{};  // F = 0 at d = 0, exactly
   std::size_t i = 0;

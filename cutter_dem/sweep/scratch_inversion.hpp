@@ -10,9 +10,16 @@
 //      less thrust; a fall between two depths is specimen scatter). Adjacent violators are pooled
 //      (the pool-adjacent-violators algorithm, Barlow et al. 1972, equal weights): a pool stands as
 //      one knot at its mean depth with its mean forces, so the knots rise strictly;
-//   2. the origin: T = 0 at d = 0 (a cutter without thrust does not cut); between the origin and
-//      the shallowest scratch T is taken linear in d, as in the ductile regime of Detournay &
-//      Defourny 1992 (F_v = ζ ε w d) — an assumption, flagged on every value it gives;
+//   2. below the shallowest knot, one of two stated rules (an assumption either way, flagged on
+//      every value it gives; decision 107):
+//      `extend` (the default): the line through the two shallowest knots, continued down to zero
+//        depth at the thrust T* = T_1 − d_1 (T_2 − T_1)/(d_2 − d_1); below T* the cutter rides on
+//        the rock (d = 0) with F_h = F · F_h(T*)/T* (friction). The model's own trend: at pressure
+//        the scratches' thrust has an offset (Detournay & Defourny 1992's form F = F_0 + ζ ε w d,
+//        whose F_0 is carried there by a wear flat, here by the crushed bed the pressure holds
+//        under the cutter). With one knot, or T* <= 0, the origin rule;
+//      `origin`: T = 0 at d = 0 and T linear in d up to the shallowest knot, the sharp cutter's
+//        ductile law (F_v = ζ ε w d);
 //   3. linear interpolation between knots, inverted: at F, d and F_h from the two knots that
 //      bracket F. Standard errors: F_h's interpolated between the knots; d's is T's interpolated
 //      standard error over the local slope dT/dd.
@@ -56,7 +63,11 @@ struct InvertedPoint {
   bool above_deepest = false;       // above the deepest knot: its values held (the cutter would cut deeper)
 };
 
-/// d(F) and F_h(F) at F > 0 on the knots (with the origin); not ok only when there is no knot.
-InvertedPoint invert_at_force(const ScratchKnots& k, double thrust_N_per_m);
+enum class BelowShallowest { extend, origin };
+const char* to_string(BelowShallowest r);
+
+/// d(F) and F_h(F) at F > 0 on the knots; not ok only when there is no knot.
+InvertedPoint invert_at_force(const ScratchKnots& k, double thrust_N_per_m,
+                              BelowShallowest below = BelowShallowest::extend);
 
 }  // namespace drillsim::dem

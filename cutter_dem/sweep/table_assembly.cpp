@@ -96,8 +96,8 @@ SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, cons
   return table;
 }
 
-SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<double>& forces, const RunStore& store,
-                                      const std::string& recipe) {
+SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<double>& forces, BelowShallowest below,
+                                      const RunStore& store, const std::string& recipe) {
   // The table: the force axis, then the runs' axes after depth.
   std::vector<TableAxis> axes{{table_axis::force, forces}};
   axes.insert(axes.end(), plan.axes.begin() + 1, plan.axes.end());
@@ -109,6 +109,7 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
   const std::size_t nf = forces.size();
   ScratchSource src;
   src.depth_m = plan.axes[0].values;
+  src.below_shallowest_rule = to_string(below);
   const double nan = std::nan("");
   src.thrust_N_per_m.assign(plan.point_count(), nan);
   src.thrust_std_N_per_m.assign(plan.point_count(), nan);
@@ -153,7 +154,7 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
     }
     for (std::size_t j = 0; j < nf; ++j) {
       const std::size_t flat = j * columns + c;  // [force, rest]
-      const InvertedPoint q = invert_at_force(knots, forces[j]);
+      const InvertedPoint q = invert_at_force(knots, forces[j], below);
       TableCase info = column;
       if (!q.ok) {
         info.status = CaseStatus::failed;
@@ -169,8 +170,12 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
                            "lower bound (the cutter would cut deeper)", knots.knots.back().thrust_N_per_m,
                            knots.knots.back().depth_m);
       if (q.below_shallowest)
-        note = fmt::format("below the shallowest scratch (thrust {:.4g} N/m at d = {:.4g} m): the line from the origin, "
-                           "not measured", knots.knots.front().thrust_N_per_m, knots.knots.front().depth_m);
+        note = fmt::format("below the shallowest scratch (thrust {:.4g} N/m at d = {:.4g} m): {}, not measured",
+                           knots.knots.front().thrust_N_per_m, knots.knots.front().depth_m,
+                           below == BelowShallowest::extend && knots.knots.size() >= 2
+                               ? "the line through the two shallowest scratches continued (rule extend), or the "
+                                 "origin's line where it would not reach zero depth"
+                               : "the line from the origin (rule origin)");
       if (!failures.empty()) note += (note.empty() ? "" : "; ") + failures;
       info.note = note;
       table.set_case(flat,

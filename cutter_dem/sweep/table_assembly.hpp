@@ -13,6 +13,7 @@
 
 #include "core/surrogate_table.hpp"
 #include "cutter_dem/sweep/run_store.hpp"
+#include "cutter_dem/sweep/scratch_inversion.hpp"
 #include "cutter_dem/sweep/sweep_plan.hpp"
 
 namespace drillsim::dem {
@@ -26,7 +27,7 @@ SurrogateTable assemble_table(const SweepPlan& plan, const RunStore& store, cons
 /// the column's deepest scratch holds its values and a force below the shallowest reads the origin's
 /// line, each case noting it (TableCase::note); a column with a pending scratch stays pending; a
 /// failed scratch is left out of its column's inversion and named in the notes.
-SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<double>& forces, const RunStore& store,
-                                      const std::string& recipe);
+SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<double>& forces, BelowShallowest below,
+                                      const RunStore& store, const std::string& recipe);
 
 }  // namespace drillsim::dem

@@ -14,7 +14,7 @@ std::string table_recipe(const TableSweepSetup& s) {
   if (s.from_scratches) {
     r += "table force axis, inverted from the scratches:";
     for (double f : s.forces) r += fmt::format(" {:.17g}", f);
-    r += "\n";
+    r += fmt::format("\nbelow the shallowest scratch: {}\n", to_string(s.below_shallowest));
   }
   return r;
 }

@@ -7,6 +7,7 @@
 
 #include "cutter_dem/cutting/cut_setup.hpp"
 #include "cutter_dem/sweep/run_record.hpp"
+#include "cutter_dem/sweep/scratch_inversion.hpp"
 #include "cutter_dem/sweep/sweep_plan.hpp"
 
 namespace drillsim::dem {
@@ -19,6 +20,7 @@ struct TableSweepSetup {
   // each column's depth and F_h at a thrust by the monotone inversion of scratch_inversion.hpp.
   bool from_scratches = false;
   std::vector<double> forces;        // N/m, the table's force axis (from_scratches only)
+  BelowShallowest below_shallowest = BelowShallowest::extend;  // the rule below the shallowest scratch (decision 107)
   std::filesystem::path output;      // the table file
   std::filesystem::path work_dir;    // finished runs (resume); empty: next to the output
 };

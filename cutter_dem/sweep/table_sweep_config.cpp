@@ -76,6 +76,14 @@ TableSweepSetup read_table_sweep(const Config& root) {
   }
   s.plan.base_seed = static_cast<std::uint64_t>(root.integer("seed", 1, Bounds::non_negative()));
   if (root.has("work_dir")) s.work_dir = root.path("work_dir", false);
+  if (root.has("inversion")) {
+    const Config inv = root.child("inversion");
+    if (!s.from_scratches)
+      inv.fail("below_shallowest", "an inversion rule is for a table made from scratches (grid.depth); remove inversion");
+    s.below_shallowest = inv.string("below_shallowest", "extend", {"extend", "origin"}) == "extend"
+                             ? BelowShallowest::extend
+                             : BelowShallowest::origin;
+  }
   return s;
 }
 

@@ -56,7 +56,7 @@ TableSweepOutcome run_table_sweep(const TableSweepSetup& s, const std::string& r
   out.runs_resumed = finished_before;
   if (procs.process != 0) return out;
 
-  SurrogateTable table = s.from_scratches ? assemble_scratch_table(s.plan, s.forces, *store, recipe)
+  SurrogateTable table = s.from_scratches ? assemble_scratch_table(s.plan, s.forces, s.below_shallowest, *store, recipe)
                                           : assemble_table(s.plan, *store, recipe);
   if (table.cases_missing() > table.cases_failed()) {
     throw SimulationError(fmt::format("table: {} of {} grid points have no finished runs in {} (a process stopped?)",

@@ -107,13 +107,14 @@ TEST(DrillScene, QuickstartKeepsItsFiguresWithAndWithoutTheTool) {
   auto expect_within = [&](const char* key, double pinned, double relative) {
     EXPECT_NEAR(summary.number(key), pinned, relative * std::abs(pinned)) << key;
   };
-  // Pinned on the shipped table made from scratches (tables/carthage_scratch.h5, decision 106; the
-  // figures of the earlier table, carthage_coarse.h5, were ROP 0.7206 / 0.4310 m/h).
-  expect_within("mean_rop_m_per_h", 35.63228, 1e-2);
-  expect_within("wob_mean_N", 80001.42, 2e-4);
-  expect_within("wob_amplitude_N", 20973.46, 1.6e-2);
-  expect_within("vard_transmissibility", 0.699115, 1.6e-2);
-  expect_within("stick_slip_severity", 0.0721388, 6e-3);
-  expect_within("without_vard_mean_rop_m_per_h", 35.71757, 2e-4);
+  // Pinned on the shipped table made from scratches (tables/carthage_scratch.h5, decisions 106-107:
+  // rule `extend` below its shallowest scratch; the figures of the earlier table, carthage_coarse.h5,
+  // were ROP 0.7206 / 0.4310 m/h).
+  expect_within("mean_rop_m_per_h", 7.564844, 1e-2);
+  expect_within("wob_mean_N", 79969.17, 2e-4);
+  expect_within("wob_amplitude_N", 21189.14, 1.6e-2);
+  expect_within("vard_transmissibility", 0.706305, 1.6e-2);
+  expect_within("stick_slip_severity", 0.1240555, 6e-3);
+  expect_within("without_vard_mean_rop_m_per_h", 2.592223, 2e-4);
   expect_within("without_vard_wob_mean_N", 80000.0, 2e-4);
 }

@@ -84,3 +84,16 @@ TEST(ScratchTableConfig, ADepthTheSpecimenCannotTakeIsRefusedNamingGridDepth) {
   const std::string n = error_of(plus(kScratch, {"grid.depth=[-1 mm, 3 mm]"}));
   EXPECT_NE(n.find("depth"), std::string::npos) << n;
 }
+
+TEST(ScratchTableConfig, TheRuleBelowTheShallowestScratchIsReadAndIsPartOfTheTablesRecipeNotTheRuns) {
+  const dem::TableSweepSetup a = read_with(kScratch);
+  EXPECT_EQ(a.below_shallowest, dem::BelowShallowest::extend);  // the default (decision 107)
+  const dem::TableSweepSetup o = read_with(plus(kScratch, {"inversion={below_shallowest: origin}"}));
+  EXPECT_EQ(o.below_shallowest, dem::BelowShallowest::origin);
+  EXPECT_NE(recipe_hash(dem::table_recipe(a)), recipe_hash(dem::table_recipe(o)));
+  EXPECT_EQ(recipe_hash(dem::table_runs_recipe(a)), recipe_hash(dem::table_runs_recipe(o)));
+  const std::string bad = error_of(plus(kScratch, {"inversion={below_shallowest: cubic}"}));
+  EXPECT_NE(bad.find("below_shallowest"), std::string::npos) << bad;
+  const std::string not_scratch = error_of({"inversion={below_shallowest: origin}"});
+  EXPECT_NE(not_scratch.find("inversion"), std::string::npos) << not_scratch;
+}

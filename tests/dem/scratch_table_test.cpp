@@ -53,7 +53,7 @@ TEST(ScratchInversion, AFallOfThrustWithDepthIsPooledSoTheDepthRisesWithForce) {
   EXPECT_DOUBLE_EQ(k.knots[1].horizontal_force_N_per_m, 360e3);
   double last = 0;
   for (double f = 10e3; f <= 400e3; f += 10e3) {
-    const InvertedPoint q = invert_at_force(k, f);
+    const InvertedPoint q = invert_at_force(k, f, BelowShallowest::origin);
     ASSERT_TRUE(q.ok) << f;
     EXPECT_GT(q.depth_m, last) << f;
     last = q.depth_m;
@@ -118,7 +118,7 @@ TEST(ScratchTable, EachColumnIsInvertedAtTheForceAxisAndTheFileKeepsTheScratches
   const RunStore store(dir / "runs", "k", plan.run_count());
   run_sweep(plan, store, fake_scratch, {});
   const std::vector<double> forces{40e3, 100e3, 200e3, 300e3};
-  const SurrogateTable t = assemble_scratch_table(plan, forces, store, "scratch recipe");
+  const SurrogateTable t = assemble_scratch_table(plan, forces, BelowShallowest::origin, store, "scratch recipe");
   ASSERT_EQ(t.axes()[0].name, table_axis::force);
   ASSERT_EQ(t.axes().size(), 3u);
   // 10 MPa: k = 80 MN/m per m; deepest thrust 320 kN/m: every force inverts to F / k.
@@ -159,6 +159,29 @@ TEST(ScratchTable, EachColumnIsInvertedAtTheForceAxisAndTheFileKeepsTheScratches
 TEST(ScratchInversion, OnlyForcesBelowTheShallowestScratchAreMarkedAsTheOriginsLine) {
   const ScratchKnots k = monotone_knots({scratch(1e-3, 100e3, 150e3), scratch(3e-3, 300e3, 400e3)});
   EXPECT_TRUE(invert_at_force(k, 50e3).below_shallowest);
+  EXPECT_TRUE(invert_at_force(k, 50e3, BelowShallowest::origin).below_shallowest);
   EXPECT_FALSE(invert_at_force(k, 100e3).below_shallowest);  // the scratch itself
   EXPECT_FALSE(invert_at_force(k, 200e3).below_shallowest);
+}
+
+TEST(ScratchInversion, BelowTheShallowestScratchTheTwoShallowestScratchesLineIsContinuedToItsZeroDepthThrust) {
+  // Knots 1 mm / 200 kN/m (F_h 150) and 3 mm / 300 kN/m (F_h 400): 50 kN/m per mm, zero depth at
+  // T* = 150 kN/m; below it the cutter rides with F_h in proportion to the thrust.
+  const ScratchKnots k = monotone_knots({scratch(1e-3, 200e3, 150e3), scratch(3e-3, 300e3, 400e3)});
+  const InvertedPoint on_line = invert_at_force(k, 175e3, BelowShallowest::extend);
+  ASSERT_TRUE(on_line.ok);
+  EXPECT_TRUE(on_line.below_shallowest);
+  EXPECT_NEAR(on_line.depth_m, 0.5e-3, 1e-15);
+  EXPECT_NEAR(on_line.horizontal_force_N_per_m, 87.5e3, 1e-6);
+  const InvertedPoint at_zero = invert_at_force(k, 150e3, BelowShallowest::extend);
+  EXPECT_NEAR(at_zero.depth_m, 0.0, 1e-15);
+  EXPECT_NEAR(at_zero.horizontal_force_N_per_m, 25e3, 1e-6);
+  const InvertedPoint riding = invert_at_force(k, 75e3, BelowShallowest::extend);
+  EXPECT_EQ(riding.depth_m, 0.0);
+  EXPECT_NEAR(riding.horizontal_force_N_per_m, 12.5e3, 1e-6);
+  // The origin rule on the same knots: the sharp cutter's straight line.
+  EXPECT_NEAR(invert_at_force(k, 100e3, BelowShallowest::origin).depth_m, 0.5e-3, 1e-15);
+  // A line that would reach zero depth only at a negative thrust falls back to the origin's.
+  const ScratchKnots steep = monotone_knots({scratch(1e-3, 100e3, 150e3), scratch(3e-3, 500e3, 400e3)});
+  EXPECT_NEAR(invert_at_force(steep, 50e3, BelowShallowest::extend).depth_m, 0.5e-3, 1e-15);
 }
