@@ -6,10 +6,12 @@ namespace drillsim::dem {
 
 std::vector<int> intact_bonds_per_particle(const World& world) {
   std::vector<int> intact(world.particles().size(), 0);
-  for (const auto& b : world.bonds()) {
-    ++intact[static_cast<std::size_t>(world.index_of(b.a))];
-    ++intact[static_cast<std::size_t>(world.index_of(b.b))];
-  }
+  // In place (no copy of the bonds' views: this runs every 1000 steps of a cut, and each step of a
+  // pressurised one).
+  world.for_each_intact_bond([&](ParticleId a, ParticleId b, const BondForces&, const BondProperties&) {
+    ++intact[static_cast<std::size_t>(world.index_of(a))];
+    ++intact[static_cast<std::size_t>(world.index_of(b))];
+  });
   return intact;
 }
 

@@ -5,35 +5,31 @@ namespace drillsim::dem {
 ParticleSnapshot ParticleSnapshot::of(const World& w) {
   ParticleSnapshot s;
   s.time = w.time();
-  // Sized once (a snapshot is kept until the run's outputs are written: no doubling's slack); each view
-  // of the world is freed before the next is made, the largest (the bonds, with their properties) first.
-  {
-    const std::vector<World::BondView> bonds = w.bonds();
-    s.bond_a.reserve(bonds.size()); s.bond_b.reserve(bonds.size());
-    s.bond_normal.reserve(bonds.size()); s.bond_shear.reserve(bonds.size());
-    for (const auto& b : bonds) {
-      s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(b.a)));
-      s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b.b)));
-      s.bond_normal.push_back(b.forces.normal);
-      s.bond_shear.push_back(b.forces.shear);
-    }
-  }
+  // Sized once (a snapshot is kept until the run's outputs are written: no doubling's slack), and read
+  // from the world's arrays in place, without copying the world's views (World::bonds(): 104 B per bond
+  // with its properties, 203 B per particle of a bonded specimen, was the cut's memory peak; contacts():
+  // 32 B per pair, issue 17 item 4). The same values in the same order as those views.
+  const std::size_t nb = w.bond_count();
+  s.bond_a.reserve(nb); s.bond_b.reserve(nb); s.bond_normal.reserve(nb); s.bond_shear.reserve(nb);
+  w.for_each_intact_bond([&](ParticleId a, ParticleId b, const BondForces& f, const BondProperties&) {
+    s.bond_a.push_back(static_cast<std::uint32_t>(w.index_of(a)));
+    s.bond_b.push_back(static_cast<std::uint32_t>(w.index_of(b)));
+    s.bond_normal.push_back(f.normal);
+    s.bond_shear.push_back(f.shear);
+  });
   const Particles& P = w.particles();
   s.x = P.x; s.y = P.y; s.radius = P.radius; s.vx = P.vx; s.vy = P.vy;
   s.id.assign(P.id.begin(), P.id.end());
-  {
-    const std::vector<World::ContactView> contacts = w.contacts();
-    s.contact_a.reserve(contacts.size()); s.contact_b.reserve(contacts.size());
-    s.contact_normal.reserve(contacts.size()); s.contact_shear.reserve(contacts.size());
-    s.contact_bonded.reserve(contacts.size());
-    for (const auto& c : contacts) {
-      s.contact_a.push_back(static_cast<std::uint32_t>(w.index_of(c.a)));
-      s.contact_b.push_back(static_cast<std::uint32_t>(w.index_of(c.b)));
-      s.contact_normal.push_back(c.normal);
-      s.contact_shear.push_back(c.shear);
-      s.contact_bonded.push_back(c.bonded ? 1 : 0);
-    }
-  }
+  const std::size_t nc = w.contact_count();
+  s.contact_a.reserve(nc); s.contact_b.reserve(nc);
+  s.contact_normal.reserve(nc); s.contact_shear.reserve(nc); s.contact_bonded.reserve(nc);
+  w.for_each_contact([&](const World::ContactView& c) {
+    s.contact_a.push_back(static_cast<std::uint32_t>(w.index_of(c.a)));
+    s.contact_b.push_back(static_cast<std::uint32_t>(w.index_of(c.b)));
+    s.contact_normal.push_back(c.normal);
+    s.contact_shear.push_back(c.shear);
+    s.contact_bonded.push_back(c.bonded ? 1 : 0);
+  });
   return s;
 }
 

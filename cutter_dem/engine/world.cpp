@@ -136,9 +136,10 @@ std::size_t World::interface_count() const {
 
 std::vector<World::BondView> World::bonds() const {
   std::vector<BondView> out;
-  out.reserve(bond_count());  // at its size: a snapshot's copy at the cut's memory peak (issue 17 item 4)
-  for (std::size_t b = 0; b < bstate_.size(); ++b)
-    if (bstate_[b] == BondState::Intact) out.push_back({bid_a_[b], bid_b_[b], bforces_[b], bprops_[b]});
+  out.reserve(bond_count());  // at its size (grown by doubling it was a cut's memory peak: issue 17 item 4)
+  for_each_intact_bond([&](ParticleId a, ParticleId b, const BondForces& f, const BondProperties& p) {
+    out.push_back({a, b, f, p});
+  });
   return out;
 }
 
@@ -171,6 +172,12 @@ std::size_t World::contact_count() const {
 
 std::vector<World::ContactView> World::contacts() const {
   std::vector<ContactView> out;
+  out.reserve(contact_count());
+  for_each_contact([&](const ContactView& c) { out.push_back(c); });
+  return out;
+}
+
+void World::for_each_contact(const std::function<void(const ContactView&)>& f) const {
   auto add = [&](std::uint32_t i, std::uint32_t j, double shear, double cn, bool bonded) {
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], d = std::sqrt(dx * dx + dy * dy);
     const double overlap = p_.radius[i] + p_.radius[j] - d;
@@ -178,13 +185,12 @@ std::vector<World::ContactView> World::contacts() const {
     double vn = 0.0;
     if (d > 0.0) vn = ((p_.vx[j] - p_.vx[i]) * dx + (p_.vy[j] - p_.vy[i]) * dy) / d;
     const double kn = pair_normal_stiffness(contact_, p_.radius[i], p_.radius[j]);
-    out.push_back({p_.id[i], p_.id[j], std::max(0.0, kn * overlap - cn * vn), shear, bonded});
+    f({p_.id[i], p_.id[j], std::max(0.0, kn * overlap - cn * vn), shear, bonded});
   };
   for (std::size_t q = 0; q < pi_.size(); ++q)
     add(pi_[q], pj_[q], pshear_[q], q < pcoef_.size() ? pcoef_[q].cn : 0.0, false);
   for (std::size_t b = 0; b < bi_.size(); ++b)
     add(bi_[b], bj_[b], bshear_[b], b < bcoef_.size() ? bcoef_[b].cn : 0.0, bstate_[b] == BondState::Intact);
-  return out;
 }
 
 void World::check_invariants() const {

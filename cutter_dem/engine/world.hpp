@@ -21,6 +21,7 @@
 // added in a fixed order. Results are identical bit for bit for any number of threads.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -123,7 +124,16 @@ class World {
 
   std::size_t bond_count() const;  // intact bonds
   struct BondView { ParticleId a, b; BondForces forces; BondProperties props; };
+  /// A copy of every intact bond (for_each_intact_bond's order), with its properties: 104 B each.
   std::vector<BondView> bonds() const;
+  /// Calls f(a, b, forces, props) for each intact bond (the ids, BondForces and BondProperties by const
+  /// reference), in the bond arrays' order — that of bonds() — without copying them: for readers that need
+  /// part of each bond, such as a snapshot (its ids and forces) at the cut's memory peak (issue 17 item 4).
+  /// f must not change the world.
+  template <class F> void for_each_intact_bond(F&& f) const {
+    for (std::size_t b = 0; b < bstate_.size(); ++b)
+      if (bstate_[b] == BondState::Intact) f(bid_a_[b], bid_b_[b], bforces_[b], bprops_[b]);
+  }
   const std::vector<BrokenBond>& broken_bonds() const { return broken_; }
   std::size_t contact_count() const;                  // particle pairs that overlap now
   /// A particle pair that overlaps now (read-only; for outputs): the ids, its normal force
@@ -133,6 +143,9 @@ class World {
   struct ContactView { ParticleId a, b; double normal, shear; bool bonded; };
   /// The contact_count() pairs: Verlet pairs, then bonded (or just broken) pairs, each in storage order.
   std::vector<ContactView> contacts() const;
+  /// Calls f for each of contacts()'s pairs, in its order, without the copy (a snapshot's: issue 17 item 4).
+  /// f must not change the world.
+  void for_each_contact(const std::function<void(const ContactView&)>& f) const;
   /// Checks what must hold after any step and throws SimulationError naming the first violation:
   /// every position, velocity and spin finite; every intact bond's partners present (their ids
   /// map to the storage slots the bond uses); Newton's third law over the step's forces, i.e.
