@@ -55,6 +55,11 @@ void World::add_bond(ParticleId a, ParticleId b, const BondProperties& props) {
   rebuild_requested_ = true;
 }
 
+void World::reserve_bonds(std::size_t n) {
+  bid_a_.reserve(n); bid_b_.reserve(n); bi_.reserve(n); bj_.reserve(n); bprops_.reserve(n); bforces_.reserve(n);
+  bstate_.reserve(n); bshear_.reserve(n); broll_.reserve(n); bcoef_.reserve(n);
+}
+
 void World::remove_particle(ParticleId id) {
   pending_removal_.push_back(id);
   rebuild_requested_ = true;

@@ -90,6 +90,9 @@ class World {
   std::size_t add_body(const RigidBody& b);
   /// Bonds two particles (by id) with the given properties.
   void add_bond(ParticleId a, ParticleId b, const BondProperties& p);
+  /// Room for n bonds (and interfaces) in all, before they are added: the bond arrays at their size, not
+  /// grown by doubling (a quarter of slack on a bonded cut's largest arrays: issue 17 item 4).
+  void reserve_bonds(std::size_t n);
   /// Joins two particles by faces without a bond (a slit: bond_interface.hpp), with the bond
   /// geometry and stiffness of p; it carries compression, bending and friction, never tension.
   void add_interface(ParticleId a, ParticleId b, const BondProperties& p) {

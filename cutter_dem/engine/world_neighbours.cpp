@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "cutter_dem/engine/chunking.hpp"
 #include "cutter_dem/engine/gather_kind.hpp"
+#include "cutter_dem/engine/permute_in_place.hpp"
 #include "cutter_dem/engine/world.hpp"
 #include "cutter_dem/engine/rolling_resistance.hpp"
 #include "cutter_dem/engine/segment_contact.hpp"
@@ -226,10 +227,8 @@ void World::order_bonds_by_storage() {
     if (key[order[b]] == key[order[b - 1]])
       throw SimulationError(fmt::format("particles {} and {} are bonded twice (add_bond called twice for one pair)",
                                         bid_a_[order[b]], bid_b_[order[b]]));
-  auto apply = [&order](auto& v) {
-    auto copy = v;
-    for (std::size_t b = 0; b < order.size(); ++b) v[b] = copy[order[b]];
-  };
+  std::vector<bool> done;  // permute_in_place: no copy of each array beside it (issue 17 item 4)
+  auto apply = [&order, &done](auto& v) { permute_in_place(v, order, done); };
   apply(bi_); apply(bj_); apply(bid_a_); apply(bid_b_); apply(bprops_); apply(bforces_); apply(bstate_);
 }
 
@@ -308,10 +307,8 @@ void World::partition_into_blocks() {
       const std::size_t g = block(a[q]) == block(b[q]) ? block(a[q]) : nblock;
       order[fill[g]++] = static_cast<std::uint32_t>(q);
     }
-    auto apply = [&order](auto& v) {
-      auto copy = v;
-      for (std::size_t q = 0; q < order.size(); ++q) v[q] = copy[order[q]];
-    };
+    std::vector<bool> done;  // permute_in_place: no copy of each array beside it (issue 17 item 4)
+    auto apply = [&order, &done](auto& v) { permute_in_place(v, order, done); };
     apply(a); apply(b);
     permute_rest(apply);
   };

@@ -35,6 +35,7 @@ World make_bonded_world(const Specimen& s, const Material& m, const WorldSetting
   const double tan_phi = std::tan(m.bond_friction_angle);
   // Slits draw from a stream of their own, so the strengths of a material without them are as before.
   Random slits(Random::derive(m.seed, 0x5117));
+  w.reserve_bonds(s.touch_a.size());
   for (std::size_t b = 0; b < s.touch_a.size(); ++b) {
     const auto i = s.touch_a[b], j = s.touch_b[b];
     const double sigma = positive_normal(m.tensile_strength_mean, m.tensile_strength_sd);
