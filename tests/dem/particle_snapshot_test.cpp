@@ -15,7 +15,7 @@ namespace {
 
 /// A prepared 144-disk cluster whose touching pairs are joined, every third by faces without a bond
 /// (BondState::Interface: in the bond arrays, but not an intact bond), the rest by bonds, then crushed
-/// by its top wall for 300 steps so that the bonds carry forces and some break.
+/// by its top wall for 200 steps so that the bonds carry forces and some break.
 World bonded_world_with_slits(std::size_t* joined) {
   World w = test_worlds::random_cluster(144, 11);
   w.settings().local_damping = 0.3;
@@ -31,14 +31,14 @@ World bonded_world_with_slits(std::size_t* joined) {
   for (std::size_t n = 0; n < touching.size(); ++n) {
     const auto [a, b] = touching[n];
     const BondProperties p = make_bond_properties(P.radius[w.index_of(a)], P.radius[w.index_of(b)], 5e9, 2.5, 1.0,
-                                                  2e6, 2e6, 0.0);
+                                                  1e7, 1e7, 0.0);
     if (n % 3 == 0) w.add_interface(a, b, p);
     else w.add_bond(a, b, p);
   }
   *joined = touching.size();
   w.walls()[2].motion = WallMotion::Velocity;
   w.walls()[2].vy = -2.0;
-  w.run(300);
+  w.run(200);
   return w;
 }
 
@@ -50,6 +50,7 @@ TEST(ParticleSnapshot, BondArraysAreTheWorldsIntactBondsInOrder) {
   ASSERT_GT(bonds.size(), 50u) << "the world should keep intact bonds";
   EXPECT_LT(bonds.size(), joined) << "the slits (and any broken bond) are not intact bonds";
   EXPECT_GT(w.interface_count(), 0u);
+  EXPECT_GT(w.broken_bonds().size(), 0u) << "the crush should break some bonds";
 
   const ParticleSnapshot s = ParticleSnapshot::of(w);
   ASSERT_EQ(s.bond_a.size(), bonds.size());
@@ -102,6 +103,7 @@ TEST(ParticleSnapshot, ContactArraysAreTheWorldsTouchingPairsInOrder) {
 TEST(IntactBondsPerParticle, CountsEachIntactBondAtBothPartners) {
   std::size_t joined = 0;
   const World w = bonded_world_with_slits(&joined);
+  ASSERT_GT(w.bond_count(), 50u);
   std::vector<int> expected(w.particles().size(), 0);
   for (const auto& b : w.bonds()) {
     ++expected[static_cast<std::size_t>(w.index_of(b.a))];
