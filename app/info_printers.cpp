@@ -40,7 +40,7 @@ Spread spread_of(const SurrogateTable& t, const std::vector<double>& v, const st
   return out;
 }
 
-// A table made from scratches (decision 105): what it was inverted from, column by column.
+// A table made from scratches (decision 102): what it was inverted from, column by column.
 void print_scratch_source(const SurrogateTable& t) {
   const ScratchSource& src = *t.scratch_source;
   const std::size_t nd = src.depth_m.size();

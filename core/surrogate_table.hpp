@@ -69,7 +69,7 @@ struct CaseValues {
   double horizontal_force_std_N_per_m = 0.0;
 };
 
-/// The scratches a table was made from (a table made from scratches, decision 105; absent for a
+/// The scratches a table was made from (a table made from scratches, decision 102; absent for a
 /// table of force-controlled cuts): the depth axis, and over [depth, the table's axes after force]
 /// (row-major, NaN where a scratch failed) each scratch's mean thrust and horizontal force with
 /// their standard errors, and per column (the table's axes after force) how many scratches the

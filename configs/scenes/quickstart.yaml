@@ -1,5 +1,5 @@
 # The quickstart: Carthage limestone, the shipped DEM surrogate table made from frame-invariant
-# scratches at 5-45 MPa (tables/carthage_scratch.h5, decision 106; its figures here read the table
+# scratches at 5-45 MPa (tables/carthage_scratch.h5, decision 103; its figures here read the table
 # below its shallowest scratch, the line from the origin: the report warns of it),
 # the 8.5 in six-blade PDC bit on the 2500 m field string, drilling at 80 kN and 120 rpm under
 # the bottomhole pressure of its mud column (30.3 MPa), with an axial oscillation (VARD) tool at 16 Hz — and the same string

@@ -1,4 +1,4 @@
-# The shipped Carthage table made from scratches (decision 105; docs/surrogate_table.md, "A table
+# The shipped Carthage table made from scratches (decision 102; docs/surrogate_table.md, "A table
 # made from scratches"): the default 13 mm / 20° PDC cutter held at 1.5, 3 and 6 mm in Carthage
 # limestone (the design's material, R_min 1 mm, the default fidelity) at 1 and 3.5 m/s and 5 to 45 MPa
 # of bottomhole pressure, under the frame-invariant relative damping (numerics.damping: relative:

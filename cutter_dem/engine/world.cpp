@@ -55,6 +55,11 @@ void World::add_bond(ParticleId a, ParticleId b, const BondProperties& props) {
   rebuild_requested_ = true;
 }
 
+void World::reserve_bonds(std::size_t n) {
+  bid_a_.reserve(n); bid_b_.reserve(n); bi_.reserve(n); bj_.reserve(n); bprops_.reserve(n); bforces_.reserve(n);
+  bstate_.reserve(n); bshear_.reserve(n); broll_.reserve(n); bcoef_.reserve(n);
+}
+
 void World::remove_particle(ParticleId id) {
   pending_removal_.push_back(id);
   rebuild_requested_ = true;
@@ -136,9 +141,10 @@ std::size_t World::interface_count() const {
 
 std::vector<World::BondView> World::bonds() const {
   std::vector<BondView> out;
-  out.reserve(bond_count());  // at its size: a snapshot's copy at the cut's memory peak (issue 17 item 4)
-  for (std::size_t b = 0; b < bstate_.size(); ++b)
-    if (bstate_[b] == BondState::Intact) out.push_back({bid_a_[b], bid_b_[b], bforces_[b], bprops_[b]});
+  out.reserve(bond_count());  // at its size (grown by doubling it was a cut's memory peak: issue 17 item 4)
+  for_each_intact_bond([&](ParticleId a, ParticleId b, const BondForces& f, const BondProperties& p) {
+    out.push_back({a, b, f, p});
+  });
   return out;
 }
 
@@ -171,6 +177,12 @@ std::size_t World::contact_count() const {
 
 std::vector<World::ContactView> World::contacts() const {
   std::vector<ContactView> out;
+  out.reserve(contact_count());
+  for_each_contact([&](const ContactView& c) { out.push_back(c); });
+  return out;
+}
+
+void World::for_each_contact(const std::function<void(const ContactView&)>& f) const {
   auto add = [&](std::uint32_t i, std::uint32_t j, double shear, double cn, bool bonded) {
     const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i], d = std::sqrt(dx * dx + dy * dy);
     const double overlap = p_.radius[i] + p_.radius[j] - d;
@@ -178,13 +190,12 @@ std::vector<World::ContactView> World::contacts() const {
     double vn = 0.0;
     if (d > 0.0) vn = ((p_.vx[j] - p_.vx[i]) * dx + (p_.vy[j] - p_.vy[i]) * dy) / d;
     const double kn = pair_normal_stiffness(contact_, p_.radius[i], p_.radius[j]);
-    out.push_back({p_.id[i], p_.id[j], std::max(0.0, kn * overlap - cn * vn), shear, bonded});
+    f({p_.id[i], p_.id[j], std::max(0.0, kn * overlap - cn * vn), shear, bonded});
   };
   for (std::size_t q = 0; q < pi_.size(); ++q)
     add(pi_[q], pj_[q], pshear_[q], q < pcoef_.size() ? pcoef_[q].cn : 0.0, false);
   for (std::size_t b = 0; b < bi_.size(); ++b)
     add(bi_[b], bj_[b], bshear_[b], b < bcoef_.size() ? bcoef_[b].cn : 0.0, bstate_[b] == BondState::Intact);
-  return out;
 }
 
 void World::check_invariants() const {

@@ -78,7 +78,7 @@ InvertedPoint invert_at_force(const ScratchKnots& k, double f, BelowShallowest b
   }
   const ScratchPoint& first = k.knots.front();
   if (f < first.thrust_N_per_m && below == BelowShallowest::extend && k.knots.size() >= 2) {
-    // The two shallowest knots' line, continued down (decision 107).
+    // The two shallowest knots' line, continued down (decision 104).
     const ScratchPoint& second = k.knots[1];
     const double slope = (second.thrust_N_per_m - first.thrust_N_per_m) / (second.depth_m - first.depth_m);
     const double t_zero = first.thrust_N_per_m - slope * first.depth_m;  // T* (N/m), zero depth

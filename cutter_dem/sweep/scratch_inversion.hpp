@@ -1,6 +1,6 @@
 #pragma once
 // A force-indexed table column from scratches (docs/surrogate_table.md, "A table made from
-// scratches"; decision 105). The table the bit model reads gives the depth of cut and the
+// scratches"; decision 102). The table the bit model reads gives the depth of cut and the
 // horizontal force at a thrust F (the downward force on the cutter); a scratch gives the thrust T
 // and the horizontal force at a depth d (T = the rock's upward push plus the fluid pressure's push
 // on the cutter, CutFigures::mean_thrust_N_per_m). Along one column of the grid (one speed, one
@@ -11,7 +11,7 @@
 //      (the pool-adjacent-violators algorithm, Barlow et al. 1972, equal weights): a pool stands as
 //      one knot at its mean depth with its mean forces, so the knots rise strictly;
 //   2. below the shallowest knot, one of two stated rules (an assumption either way, flagged on
-//      every value it gives; decision 107):
+//      every value it gives; decision 104):
 //      `extend` (the default): the line through the two shallowest knots, continued down to zero
 //        depth at the thrust T* = T_1 − d_1 (T_2 − T_1)/(d_2 − d_1); below T* the cutter rides on
 //        the rock (d = 0) with F_h = F · F_h(T*)/T* (friction). The model's own trend: at pressure
@@ -27,7 +27,7 @@
 // A force above the highest knot (the deepest scratch's T, after pooling) is beyond the sweep: the
 // cutter would cut deeper than any scratch says. The point holds the deepest knot's depth and F_h
 // (a lower bound on the depth; nothing is extrapolated) and says so (`above_deepest`), so that the
-// bit model can count the look-ups that read it (decision 106).
+// bit model can count the look-ups that read it (decision 103).
 #include <optional>
 #include <string>
 #include <vector>

@@ -15,12 +15,12 @@ namespace drillsim::dem {
 struct TableSweepSetup {
   cutting::CutSetup base;            // every knob of the cut except F, V, P and the seed
   SweepPlan plan;                    // axes force_N_per_m, speed_m_per_s, bhp_Pa; realisations; seed
-  // A table made from scratches (`grid.depth`, decision 105): the runs are scratches (the base cut
+  // A table made from scratches (`grid.depth`, decision 102): the runs are scratches (the base cut
   // is depth-controlled) at the plan's first axis, `depth_m`; the table's force axis is `forces`,
   // each column's depth and F_h at a thrust by the monotone inversion of scratch_inversion.hpp.
   bool from_scratches = false;
   std::vector<double> forces;        // N/m, the table's force axis (from_scratches only)
-  BelowShallowest below_shallowest = BelowShallowest::extend;  // the rule below the shallowest scratch (decision 107)
+  BelowShallowest below_shallowest = BelowShallowest::extend;  // the rule below the shallowest scratch (decision 104)
   std::filesystem::path output;      // the table file
   std::filesystem::path work_dir;    // finished runs (resume); empty: next to the output
 };

@@ -19,7 +19,7 @@ TableSweepSetup read_table_sweep(const Config& root) {
   }
   // The grid first: an auto-sized specimen (specimen.size: auto) is sized for its largest F and V.
   const Config grid = root.child("grid");
-  // grid.depth: a table made from scratches (decision 105): the runs are scratches at these depths,
+  // grid.depth: a table made from scratches (decision 102): the runs are scratches at these depths,
   // and grid.force is the table's force axis, each column inverted (scratch_inversion.hpp).
   s.from_scratches = grid.has("depth");
   const std::vector<double> forces = read_grid(grid, "force", Quantity::ForcePerLength, Bounds::positive());

@@ -107,7 +107,7 @@ TEST(DrillScene, QuickstartKeepsItsFiguresWithAndWithoutTheTool) {
   auto expect_within = [&](const char* key, double pinned, double relative) {
     EXPECT_NEAR(summary.number(key), pinned, relative * std::abs(pinned)) << key;
   };
-  // Pinned on the shipped table made from scratches (tables/carthage_scratch.h5, decisions 106-107:
+  // Pinned on the shipped table made from scratches (tables/carthage_scratch.h5, decisions 103-104:
   // rule `extend` below its shallowest scratch; the figures of the earlier table, carthage_coarse.h5,
   // were ROP 0.7206 / 0.4310 m/h).
   expect_within("mean_rop_m_per_h", 7.564844, 1e-2);

@@ -197,7 +197,7 @@ TEST(ShippedTable, HoldsTheRecipeOfItsScene) {
   EXPECT_EQ(t.cases_failed(), 0u) << "the shipped table has failed cases";
 }
 
-// The shipped table made from scratches (decision 106) is what its scene makes, and keeps the
+// The shipped table made from scratches (decision 103) is what its scene makes, and keeps the
 // scratches it was inverted from; every value it holds that no scratch brackets says so.
 TEST(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
   const std::string scene = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/table_carthage_scratch.yaml";
@@ -219,7 +219,9 @@ TEST(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
     const double lo = t.scratch_source->knot_thrust_min_N_per_m[c], hi = t.scratch_source->knot_thrust_max_N_per_m[c];
     for (std::size_t j = 0; j < nF; ++j) {
       const double f = t.axis(drillsim::table_axis::force).values[j];
-      if (f < lo || f > hi) EXPECT_FALSE(t.case_info(j * columns + c).note.empty()) << c << " " << j;
+      if (f < lo || f > hi) {
+        EXPECT_FALSE(t.case_info(j * columns + c).note.empty()) << c << " " << j;
+      }
     }
   }
 }

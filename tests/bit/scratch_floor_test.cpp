@@ -1,4 +1,4 @@
-// A bit on a table made from scratches (decision 105): the look-ups whose force per width is below
+// A bit on a table made from scratches (decision 102): the look-ups whose force per width is below
 // the shallowest scratch's thrust read the table's line from the origin (an assumption); they are
 // counted with their share of the bit's work and said as a warning, and the floor at a BHP is the
 // largest over the speeds of the shallowest thrust, linear in BHP between the table's pressures.

@@ -1,4 +1,4 @@
-// A table scene made from scratches (`grid.depth`, decision 105): its keys are read into a sweep of
+// A table scene made from scratches (`grid.depth`, decision 102): its keys are read into a sweep of
 // depth-controlled runs, bad ones are refused naming the key before any work, and the recipe says
 // how the table was made while a new force axis keeps the runs' key (the scratches are re-inverted,
 // not rerun).
@@ -87,7 +87,7 @@ TEST(ScratchTableConfig, ADepthTheSpecimenCannotTakeIsRefusedNamingGridDepth) {
 
 TEST(ScratchTableConfig, TheRuleBelowTheShallowestScratchIsReadAndIsPartOfTheTablesRecipeNotTheRuns) {
   const dem::TableSweepSetup a = read_with(kScratch);
-  EXPECT_EQ(a.below_shallowest, dem::BelowShallowest::extend);  // the default (decision 107)
+  EXPECT_EQ(a.below_shallowest, dem::BelowShallowest::extend);  // the default (decision 104)
   const dem::TableSweepSetup o = read_with(plus(kScratch, {"inversion={below_shallowest: origin}"}));
   EXPECT_EQ(o.below_shallowest, dem::BelowShallowest::origin);
   EXPECT_NE(recipe_hash(dem::table_recipe(a)), recipe_hash(dem::table_recipe(o)));
