@@ -89,27 +89,25 @@ BitNotes notes_for_point(BitModel& model, const OperatingPoint& op, const BitSta
         off_cutters.size(), M, off_cutters.empty() ? "" : " (" + cutter_list(off_cutters) + ")"));
   }
 
-  // ---- a table made from scratches: what its origin line carries ------------------------------
+  // ---- a table made from scratches: what its extrapolated ends carry ---------------------------
   if (t0.table().scratch_source) {
-    summary.set("table_below_shallowest_scratch_queries", c.below_scratch_queries);
-    summary.set("table_below_shallowest_scratch_work_fraction", std::min(1.0, c.below_scratch_work_fraction()));
-    if (c.below_scratch_queries > 0)
-      notes.warnings.push_back(fmt::format(
-          "table made from scratches: {} of {} look-ups {} have a force per width below the shallowest scratch's "
-          "thrust ({} at this BHP), where the table is extrapolated below its scratches (rule '{}'), an assumption "
-          "and not a scratch; {:.1f}% of the bit's work comes from them",
-          c.below_scratch_queries, c.queries, fig.counts_scope, mn_per_m(t0.scratch_floor()),
-          t0.table().scratch_source->below_shallowest_rule,
-          100.0 * c.below_scratch_work_fraction()));
-    summary.set("table_above_deepest_scratch_queries", c.above_scratch_queries);
-    summary.set("table_above_deepest_scratch_work_fraction", std::min(1.0, c.above_scratch_work_fraction()));
-    if (c.above_scratch_queries > 0)
-      notes.warnings.push_back(fmt::format(
-          "table made from scratches: {} of {} look-ups {} have a force per width above the deepest scratch's thrust "
-          "({} at this BHP), where the table holds that scratch's depth and F_h: a lower bound on the depth (the "
-          "cutter would cut deeper); {:.1f}% of the bit's work comes from them",
-          c.above_scratch_queries, c.queries, fig.counts_scope, mn_per_m(t0.scratch_ceiling()),
-          100.0 * c.above_scratch_work_fraction()));
+    // Each end: its summary keys and, when it was read, a warning of its share of the work.
+    auto end_of_scratches = [&](const char* key, std::size_t n, double fraction, const std::string& where) {
+      summary.set(fmt::format("table_{}_queries", key), n);
+      summary.set(fmt::format("table_{}_work_fraction", key), std::min(1.0, fraction));
+      if (n > 0)
+        notes.warnings.push_back(fmt::format("table made from scratches: {} of {} look-ups {} have a force per width {}; "
+                                             "{:.1f}% of the bit's work comes from them",
+                                             n, c.queries, fig.counts_scope, where, 100.0 * fraction));
+    };
+    end_of_scratches("below_shallowest_scratch", c.below_scratch_queries, c.below_scratch_work_fraction(),
+                     fmt::format("below the shallowest scratch's thrust ({} at this BHP), where the table is "
+                                 "extrapolated below its scratches (rule '{}'), an assumption and not a scratch",
+                                 mn_per_m(t0.scratch_floor()), t0.table().scratch_source->below_shallowest_rule));
+    end_of_scratches("above_deepest_scratch", c.above_scratch_queries, c.above_scratch_work_fraction(),
+                     fmt::format("above the deepest scratch's thrust ({} at this BHP), where the table holds that "
+                                 "scratch's depth and F_h: a lower bound on the depth (the cutter would cut deeper)",
+                                 mn_per_m(t0.scratch_ceiling())));
   }
 
   // ---- the cut threshold ---------------------------------------------------------------------

@@ -45,9 +45,9 @@ inline World random_cluster(int n, std::uint64_t seed, double r = 1e-3, bool wal
   return w;
 }
 
-/// Bonds every pair of w that touches now (Ē_c `modulus`, κ̄ 2.5, λ̄ 1, σ̄_c = c̄ = `strength`, φ̄ 0);
-/// returns how many bonds it made. The world must have been prepared (its Verlet pairs built).
-inline std::size_t bond_touching_pairs(World& w, double modulus, double strength) {
+/// The pairs of w that touch now (ids), in the Verlet list's order. The world must have been
+/// prepared (its Verlet pairs built).
+inline std::vector<std::pair<ParticleId, ParticleId>> touching_pairs(const World& w) {
   const Particles& P = w.particles();
   std::vector<std::pair<ParticleId, ParticleId>> touching;
   for (const PairKey k : w.verlet_pair_keys()) {
@@ -56,6 +56,14 @@ inline std::size_t bond_touching_pairs(World& w, double modulus, double strength
     const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], rs = P.radius[i] + P.radius[j];
     if (dx * dx + dy * dy < rs * rs) touching.emplace_back(a, b);
   }
+  return touching;
+}
+
+/// Bonds every pair of w that touches now (Ē_c `modulus`, κ̄ 2.5, λ̄ 1, σ̄_c = c̄ = `strength`, φ̄ 0);
+/// returns how many bonds it made. The world must have been prepared (its Verlet pairs built).
+inline std::size_t bond_touching_pairs(World& w, double modulus, double strength) {
+  const Particles& P = w.particles();
+  const std::vector<std::pair<ParticleId, ParticleId>> touching = touching_pairs(w);
   for (auto [a, b] : touching)
     w.add_bond(a, b, make_bond_properties(P.radius[w.index_of(a)], P.radius[w.index_of(b)], modulus, 2.5, 1.0, strength,
                                           strength, 0.0));

@@ -21,13 +21,7 @@ World bonded_world_with_slits(std::size_t* joined) {
   w.settings().local_damping = 0.3;
   w.run(50);
   const Particles& P = w.particles();
-  std::vector<std::pair<ParticleId, ParticleId>> touching;
-  for (const PairKey k : w.verlet_pair_keys()) {
-    const auto a = static_cast<ParticleId>(k >> 32), b = static_cast<ParticleId>(k & 0xffffffffu);
-    const auto i = w.index_of(a), j = w.index_of(b);
-    const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i], rs = P.radius[i] + P.radius[j];
-    if (dx * dx + dy * dy < rs * rs) touching.emplace_back(a, b);
-  }
+  const std::vector<std::pair<ParticleId, ParticleId>> touching = test_worlds::touching_pairs(w);
   for (std::size_t n = 0; n < touching.size(); ++n) {
     const auto [a, b] = touching[n];
     const BondProperties p = make_bond_properties(P.radius[w.index_of(a)], P.radius[w.index_of(b)], 5e9, 2.5, 1.0,
