@@ -14,3 +14,7 @@ operating:
 model:
   rings: default
   settle: true
+  # The settled share loads some cutters far above the as-loaded share; on the table made from
+  # scratches, whose depth is held above its deepest scratch, it reaches the table's top force at
+  # 160 kN: clamp (counted and warned) instead of stopping.
+  clamp: true
