@@ -129,3 +129,13 @@ TEST(OneAnswerPerQuestion, EveryOutputOfTheSyntheticTableSaysSoInItsFirstLine) {
   EXPECT_EQ(t.at("table_kind"), "synthetic");
   EXPECT_TRUE(contains(t.at("warnings")[0].get<std::string>(), "SYNTHETIC table")) << t.at("warnings");
 }
+
+TEST(SceneInfo, ATableMadeFromScratchesShowsItsScratchesAndItsNotedCases) {
+  const auto r = run_drillsim("info " + kSrc + "/tables/carthage_scratch.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "made from 3 scratches (depth control) per column")) << r.output;
+  // One line per (speed, BHP) column with each scratch's thrust and F_h.
+  EXPECT_TRUE(contains(line_with(r.output, "speed_m_per_s=1, bhp_Pa=3e+07"), "1.5 mm: ")) << r.output;
+  EXPECT_TRUE(contains(r.output, "done case(s) carry a note")) << r.output;
+  EXPECT_TRUE(contains(r.output, "below the shallowest scratch")) << r.output;
+}
