@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "core/scratch_table.hpp"
+
 namespace drillsim::bit {
 
 SurrogateTable shifted_table(const SurrogateTable& table, double k_depth, double k_force) {
@@ -27,6 +29,21 @@ std::vector<TableSpec> shifted_tables(std::vector<TableSpec> tables, double k_de
 }
 
 std::array<SpreadCorner, 2> spread_corners(double k) { return {SpreadCorner{-k, +k}, SpreadCorner{+k, -k}}; }
+
+std::optional<std::vector<TableSpec>> other_scratch_rule_tables(const std::vector<TableSpec>& tables) {
+  bool any = false;
+  std::vector<TableSpec> out = tables;
+  for (TableSpec& t : out) {
+    if (!t.table.scratch_source) continue;
+    const auto rule = below_shallowest_from(t.table.scratch_source->below_shallowest_rule);
+    const BelowShallowest other =
+        rule == BelowShallowest::origin ? BelowShallowest::extend : BelowShallowest::origin;
+    t.table = with_below_shallowest_rule(t.table, other);
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  return out;
+}
 
 InterpolationScheme other_scheme(InterpolationScheme s) {
   return s == InterpolationScheme::multilinear ? InterpolationScheme::monotone_cubic : InterpolationScheme::multilinear;
@@ -86,6 +103,8 @@ PointIntervals point_intervals(const BitLayout& layout, const std::vector<TableS
   for (const SpreadCorner& c : spread_corners(interval.spread_k)) {
     corners.push_back(evaluate(shifted_tables(tables, c.k_depth, c.k_force), options.scheme));
   }
+  // A table made from scratches: the other rule below its scratches is one more corner.
+  if (const auto rule_tables = other_scratch_rule_tables(tables)) corners.push_back(evaluate(*rule_tables, options.scheme));
   std::optional<PointReport> other;
   if (interval.interpolation) other = evaluate(tables, other_scheme(options.scheme));
   const auto make = [&](auto get, IntervalKind kind = IntervalKind::primary) {

@@ -46,6 +46,10 @@ struct SpreadCorner {
 /// The slow corner (−k, +k) and the fast corner (+k, −k).
 std::array<SpreadCorner, 2> spread_corners(double k);
 
+/// Tables made from scratches read under the other rule below their shallowest scratch (decision 104:
+/// an assumption, so its effect belongs in the interval); nothing when no table is made from scratches.
+std::optional<std::vector<TableSpec>> other_scratch_rule_tables(const std::vector<TableSpec>& tables);
+
 /// The other interpolation scheme (for the interpolation error).
 InterpolationScheme other_scheme(InterpolationScheme s);
 

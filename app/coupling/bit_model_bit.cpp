@@ -113,6 +113,9 @@ BitModelBit build_bit_model_bit(const BitModelBitSpec& spec) {
   if (spec.depth_shift_k != 0 || spec.force_shift_k != 0) {
     tables = bit::shifted_tables(std::move(tables), spec.depth_shift_k, spec.force_shift_k);
   }
+  if (spec.other_scratch_rule) {
+    if (auto other = bit::other_scratch_rule_tables(tables)) tables = std::move(*other);
+  }
   out.table_recipe_hash = tables.front().table.recipe_hash;
   out.table_file = tables.front().table.source_name;
   out.settled_share = spec.settled_share;

@@ -49,6 +49,8 @@ struct BitModelBitSpec {
   // The tables moved by these many standard errors (depth, horizontal force) when built: a corner
   // of the seed spread's interval (bit_model/figure_interval.hpp); 0 for the table as it is.
   double depth_shift_k = 0, force_shift_k = 0;
+  // The tables made from scratches read under the other rule below their scratches (an interval's corner).
+  bool other_scratch_rule = false;
 
   /// True when the table must be made (it is missing or holds another recipe) before `build`.
   bool needs_table() const { return table_plan && !table_plan->table_is_current(); }

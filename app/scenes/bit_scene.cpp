@@ -192,9 +192,12 @@ class BitScene : public Scene {
       }
       for (const auto& l : notes.lines) out += "  " + l + "\n";
       if (iv)
-        out += fmt::format("  [intervals: the table's standard error x{:g} (slow and fast corners){}]\n",
+        out += fmt::format("  [intervals: the table's standard error x{:g} (slow and fast corners){}{}]\n",
                            settings.interval.spread_k,
-                           settings.interval.interpolation ? ", and the monotone-cubic vs multilinear look-up" : "");
+                           settings.interval.interpolation ? ", and the monotone-cubic vs multilinear look-up" : "",
+                           models.front().table(0).table().scratch_source
+                               ? ", and the other rule below the table's scratches"
+                               : "");
       std::fputs(out.c_str(), stdout);
       std::fflush(stdout);
       for (const auto& w : notes.warnings) inform("warning: " + w, true);

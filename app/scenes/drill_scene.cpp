@@ -272,6 +272,13 @@ class DrillScene : public Scene {
       v.force_shift_k = c.k_force;
       corners.push_back(drill_layout(v, setup_, op_, compare_, false));
     }
+    // A table made from scratches: the other rule below its scratches (decision 104) is one more corner.
+    const bool scratch_rule = bm_ && bm_->model && bm_->model->table(0).table().scratch_source.has_value();
+    if (scratch_rule) {
+      BitModelBitSpec v = *spec_;
+      v.other_scratch_rule = true;
+      corners.push_back(drill_layout(v, setup_, op_, compare_, false));
+    }
     std::optional<LayoutFigures> other;
     if (io.interpolation) {
       BitModelBitSpec v = *spec_;
@@ -322,11 +329,13 @@ class DrillScene : public Scene {
     const std::size_t runs = (corners.size() + (other ? 1 : 0)) * (compare_ ? 2 : 1);
     summary.set("interval_spread_k", io.spread_k);
     summary.set("interval_interpolation", io.interpolation);
+    summary.set("interval_scratch_rule", scratch_rule);
     summary.set("interval_ode_runs", runs);
     summary.set("interval_seconds", seconds_since(t0));
-    out.how = fmt::format("the table's standard error x{:g} (slow and fast corners){}; {} more drill runs, {:.1f} s",
+    out.how = fmt::format("the table's standard error x{:g} (slow and fast corners){}{}; {} more drill runs, {:.1f} s",
                           io.spread_k, io.interpolation ? ", and the monotone-cubic vs multilinear look-up" : "",
-                          runs, seconds_since(t0));
+                          scratch_rule ? ", and the other rule below the table's scratches" : "", runs,
+                          seconds_since(t0));
     return out;
   }
 

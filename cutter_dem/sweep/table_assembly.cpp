@@ -6,8 +6,9 @@
 #include <fmt/format.h>
 
 #include "core/hash.hpp"
+#include "core/scratch_inversion.hpp"
+#include "core/scratch_table.hpp"
 #include "cutter_dem/code_version.hpp"
-#include "cutter_dem/sweep/scratch_inversion.hpp"
 #include "cutter_dem/sweep/seed_rule.hpp"
 #include "cutter_dem/sweep/table_sweep.hpp"
 
@@ -109,21 +110,16 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
   const std::size_t nf = forces.size();
   ScratchSource src;
   src.depth_m = plan.axes[0].values;
-  src.below_shallowest_rule = to_string(below);
   const double nan = std::nan("");
   src.thrust_N_per_m.assign(plan.point_count(), nan);
   src.thrust_std_N_per_m.assign(plan.point_count(), nan);
   src.horizontal_force_N_per_m.assign(plan.point_count(), nan);
   src.horizontal_force_std_N_per_m.assign(plan.point_count(), nan);
-  src.pooled.assign(columns, 0);
-  src.knot_thrust_min_N_per_m.assign(columns, nan);
-  src.knot_thrust_max_N_per_m.assign(columns, nan);
+  std::vector<std::string> failures(columns);
   for (std::size_t c = 0; c < columns; ++c) {
     // Row-major over [depth, rest]: point (i, c) is i * columns + c.
-    std::vector<ScratchPoint> points;
     TableCase column;  // the column's account: seeds, cost, what failed or is pending
     bool pending = false;
-    std::string failures;
     for (std::size_t i = 0; i < nd; ++i) {
       const std::size_t p = i * columns + c;
       const PointMeans m = point_means(plan, store, runs, p);
@@ -135,56 +131,25 @@ SurrogateTable assemble_scratch_table(const SweepPlan& plan, const std::vector<d
       if (column.seeds.empty()) column.seeds = m.info.seeds;
       column.seed_stop = m.info.seed_stop;
       if (m.info.status == CaseStatus::failed) {
-        failures += fmt::format("{}scratch at d = {:g} m failed ({})", failures.empty() ? "" : "; ",
-                                plan.axes[0].values[i], m.info.failure_reason);
+        // Left out of the column's inversion (NaN in the source), named in its cases' notes.
+        failures[c] += fmt::format("{}scratch at d = {:g} m failed ({})", failures[c].empty() ? "" : "; ",
+                                   plan.axes[0].values[i], m.info.failure_reason);
         continue;
       }
       src.thrust_N_per_m[p] = m.thrust;
       src.thrust_std_N_per_m[p] = m.thrust_se;
       src.horizontal_force_N_per_m[p] = m.horizontal;
       src.horizontal_force_std_N_per_m[p] = m.horizontal_se;
-      points.push_back({plan.axes[0].values[i], m.thrust, m.thrust_se, m.horizontal, m.horizontal_se});
     }
     if (pending) continue;  // the column's forces stay pending until every scratch is in
-    const ScratchKnots knots = monotone_knots(points);
-    src.pooled[c] = knots.pooled;
-    if (!knots.knots.empty()) {
-      src.knot_thrust_min_N_per_m[c] = knots.knots.front().thrust_N_per_m;
-      src.knot_thrust_max_N_per_m[c] = knots.knots.back().thrust_N_per_m;
-    }
-    for (std::size_t j = 0; j < nf; ++j) {
-      const std::size_t flat = j * columns + c;  // [force, rest]
-      const InvertedPoint q = invert_at_force(knots, forces[j], below);
-      TableCase info = column;
-      if (!q.ok) {
-        info.status = CaseStatus::failed;
-        info.failure_reason = failures.empty() ? q.reason : q.reason + "; " + failures;
-        table.set_failed(flat, info);
-        continue;
-      }
-      // A failed scratch leaves its column usable where the others bracket the force: said, not refused.
-      info.status = CaseStatus::done;
-      std::string note;
-      if (q.above_deepest)
-        note = fmt::format("above the deepest scratch's thrust ({:.4g} N/m at d = {:.4g} m): its depth and F_h held, a "
-                           "lower bound (the cutter would cut deeper)", knots.knots.back().thrust_N_per_m,
-                           knots.knots.back().depth_m);
-      if (q.below_shallowest)
-        note = fmt::format("below the shallowest scratch (thrust {:.4g} N/m at d = {:.4g} m): {}, not measured",
-                           knots.knots.front().thrust_N_per_m, knots.knots.front().depth_m,
-                           below == BelowShallowest::extend && knots.knots.size() >= 2
-                               ? "the line through the two shallowest scratches continued (rule extend), or the "
-                                 "origin's line where it would not reach zero depth"
-                               : "the line from the origin (rule origin)");
-      if (!failures.empty()) note += (note.empty() ? "" : "; ") + failures;
-      info.note = note;
-      table.set_case(flat,
-                     CaseValues{q.depth_m, q.depth_stderr_m, q.horizontal_force_N_per_m, q.horizontal_force_stderr_N_per_m},
-                     info);
-    }
+    // The column's account on each of its cases; invert_scratch_columns sets their values.
+    column.status = CaseStatus::failed;
+    for (std::size_t j = 0; j < nf; ++j) table.set_failed(j * columns + c, column);
   }
   table.scratch_source = std::move(src);
+  invert_scratch_columns(table, below, failures);
   return table;
 }
+
 
 }  // namespace drillsim::dem

@@ -13,7 +13,7 @@
 
 #include "core/surrogate_table.hpp"
 #include "cutter_dem/sweep/run_store.hpp"
-#include "cutter_dem/sweep/scratch_inversion.hpp"
+#include "core/scratch_inversion.hpp"
 #include "cutter_dem/sweep/sweep_plan.hpp"
 
 namespace drillsim::dem {

@@ -7,7 +7,7 @@
 
 #include "cutter_dem/cutting/cut_setup.hpp"
 #include "cutter_dem/sweep/run_record.hpp"
-#include "cutter_dem/sweep/scratch_inversion.hpp"
+#include "core/scratch_inversion.hpp"
 #include "cutter_dem/sweep/sweep_plan.hpp"
 
 namespace drillsim::dem {

@@ -71,7 +71,11 @@ TEST(FigureIntervals, DrillSceneReRunsTheChainOnTheCornerTablesAndBracketsRopMse
     expect_brackets(s, k);
   // The gain's interval is the min/max of per-evaluation gains: it holds the central gain.
   expect_brackets(s, "vard_rop_gain");
-  EXPECT_EQ(s.at("interval_ode_runs").get<long>(), 6);  // 3 evaluations x (with, without VARD)
+  // 4 evaluations x (with, without VARD): the slow and fast corners, the other interpolation scheme, and
+  // (the quickstart's table is made from scratches) the other rule below its scratches (decision 104).
+  EXPECT_EQ(s.at("interval_ode_runs").get<long>(), 8);
+  EXPECT_TRUE(s.at("interval_scratch_rule").get<bool>());
+  EXPECT_TRUE(contains(r.output, "and the other rule below the table's scratches")) << r.output;
   EXPECT_TRUE(contains(r.output, "[intervals: the table's standard error x1")) << r.output;
   EXPECT_TRUE(contains(r.output, "VARD gain: ROP x")) << r.output;
 }

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
+#include "core/scratch_table.hpp"
 #include "core/surrogate_table.hpp"
 
 using drillsim::SurrogateTable;
@@ -224,4 +225,26 @@ TEST(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
       }
     }
   }
+}
+
+// Re-inverting the shipped table from the scratches it keeps gives it back bit for bit under its own
+// rule; under the other rule only the cases below the shallowest scratch change (decision 104).
+TEST(ShippedScratchTable, ReinvertedFromItsScratchesUnderItsRuleIsItselfAndTheOtherRuleMovesOnlyTheNotedLowEnd) {
+  const SurrogateTable t = SurrogateTable::read(std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch.h5");
+  ASSERT_TRUE(t.scratch_source.has_value());
+  ASSERT_EQ(t.scratch_source->below_shallowest_rule, "extend");
+  const SurrogateTable same = drillsim::with_below_shallowest_rule(t, drillsim::BelowShallowest::extend);
+  const SurrogateTable other = drillsim::with_below_shallowest_rule(t, drillsim::BelowShallowest::origin);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < t.case_count(); ++i) {
+    EXPECT_EQ(same.values(i).cut_depth_m, t.values(i).cut_depth_m) << i;
+    EXPECT_EQ(same.values(i).horizontal_force_N_per_m, t.values(i).horizontal_force_N_per_m) << i;
+    EXPECT_EQ(same.case_info(i).note, t.case_info(i).note) << i;
+    if (other.values(i).cut_depth_m != t.values(i).cut_depth_m) {
+      ++moved;
+      EXPECT_NE(t.case_info(i).note.find("below the shallowest scratch"), std::string::npos) << i;
+    }
+  }
+  EXPECT_GT(moved, 0u);
+  EXPECT_NE(other.recipe_hash, t.recipe_hash);
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bit_model/bit_notes.hpp"
+#include "bit_model/figure_interval.hpp"
 #include "bit_model/operating_point.hpp"
 #include "bit_test_util.hpp"
 #include "core/summary.hpp"
@@ -92,4 +93,29 @@ TEST(ScratchFloor, ATableOfCutsHasNoFloorAndNoKey) {
   const PointFigures fig{op.wob, op.rpm, op.bhp, s.rop, s.tob, s.mse_teale};
   notes_for_point(m, op, s, s.counts, fig, {}, sm);
   EXPECT_FALSE(sm.json().contains("table_below_shallowest_scratch_queries"));
+}
+
+TEST(ScratchFloor, TheOtherRuleBelowTheScratchesIsACornerOfTheFiguresInterval) {
+  // decision 104: the rule is an assumption, so the figures are evaluated again under the other one.
+  const BitLayout b = ring_of_cutters(3, 20e-3, 13e-3, 40e-3);
+  SurrogateTable t = scratch_made_table();
+  t.scratch_source->below_shallowest_rule = "origin";
+  const double width = BitModel(b, one_table(t), {}).layout().cutters[0].swept_width();
+  const OperatingPoint op{3 * width * 120e3, 60, 10e6};
+  BitModel m(b, one_table(t), {});
+  const PointReport central = analyse_operating_point(m, op, false);
+  IntervalOptions io;
+  io.interpolation = false;
+  const PointIntervals iv = point_intervals(b, one_table(t), {}, central, false, io);
+  EXPECT_EQ(iv.evaluations, 3u);  // the slow and fast corners, and the other rule
+  const auto other = other_scratch_rule_tables(one_table(t));
+  ASSERT_TRUE(other.has_value());
+  EXPECT_EQ(other->front().table.scratch_source->below_shallowest_rule, "extend");
+  BitModel mo(b, *other, {});
+  const double rop_other = analyse_operating_point(mo, op, false).loaded.rop;
+  EXPECT_NE(rop_other, central.loaded.rop);
+  EXPECT_LE(iv.rop.low, rop_other);
+  EXPECT_GE(iv.rop.high, rop_other);
+  // A table of cuts has no such corner.
+  EXPECT_FALSE(other_scratch_rule_tables(one_table(linear_table())).has_value());
 }

@@ -87,9 +87,9 @@ TEST(ScratchTableConfig, ADepthTheSpecimenCannotTakeIsRefusedNamingGridDepth) {
 
 TEST(ScratchTableConfig, TheRuleBelowTheShallowestScratchIsReadAndIsPartOfTheTablesRecipeNotTheRuns) {
   const dem::TableSweepSetup a = read_with(kScratch);
-  EXPECT_EQ(a.below_shallowest, dem::BelowShallowest::extend);  // the default (decision 104)
+  EXPECT_EQ(a.below_shallowest, BelowShallowest::extend);  // the default (decision 104)
   const dem::TableSweepSetup o = read_with(plus(kScratch, {"inversion={below_shallowest: origin}"}));
-  EXPECT_EQ(o.below_shallowest, dem::BelowShallowest::origin);
+  EXPECT_EQ(o.below_shallowest, BelowShallowest::origin);
   EXPECT_NE(recipe_hash(dem::table_recipe(a)), recipe_hash(dem::table_recipe(o)));
   EXPECT_EQ(recipe_hash(dem::table_runs_recipe(a)), recipe_hash(dem::table_runs_recipe(o)));
   const std::string bad = error_of(plus(kScratch, {"inversion={below_shallowest: cubic}"}));

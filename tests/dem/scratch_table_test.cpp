@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/surrogate_table.hpp"
-#include "cutter_dem/sweep/scratch_inversion.hpp"
+#include "core/scratch_inversion.hpp"
 #include "cutter_dem/sweep/sweep_runner.hpp"
 #include "cutter_dem/sweep/table_assembly.hpp"
 #include "cutter_dem/sweep/table_sweep.hpp"

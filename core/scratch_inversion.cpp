@@ -1,11 +1,11 @@
-#include "cutter_dem/sweep/scratch_inversion.hpp"
+#include "core/scratch_inversion.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-namespace drillsim::dem {
+namespace drillsim {
 namespace {
 
 // A pool of adjacent scratches: sums, so that merging two pools is adding them.
@@ -120,4 +120,4 @@ InvertedPoint invert_at_force(const ScratchKnots& k, double f, BelowShallowest b
   return out;
 }
 
-}  // namespace drillsim::dem
+}  // namespace drillsim

@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-namespace drillsim::dem {
+namespace drillsim {
 
 /// One scratch's figures at depth d (SI, per unit width).
 struct ScratchPoint {
@@ -70,4 +70,4 @@ const char* to_string(BelowShallowest r);
 InvertedPoint invert_at_force(const ScratchKnots& k, double thrust_N_per_m,
                               BelowShallowest below = BelowShallowest::extend);
 
-}  // namespace drillsim::dem
+}  // namespace drillsim

@@ -1,0 +1,33 @@
+#pragma once
+// A table made from scratches, (re)inverted from the scratches it keeps (docs/surrogate_table.md,
+// "A table made from scratches"; decisions 102-104): every column's knots (core/scratch_inversion.hpp)
+// from the per-point means in table.scratch_source, then each force of the table's axis inverted
+// under a rule below the shallowest scratch. The sweep's assembly fills a table this way, and the
+// bit and drill scenes' intervals read the same table under the other rule (the rule is an
+// assumption, so its effect belongs in the interval).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scratch_inversion.hpp"
+#include "core/surrogate_table.hpp"
+
+namespace drillsim {
+
+/// "extend" / "origin", or nothing.
+std::optional<BelowShallowest> below_shallowest_from(const std::string& name);
+
+/// Sets every case of `table` (force first, then the scratches' other axes; table.scratch_source
+/// present) from its column's scratches under `rule`: done with its depth, F_h, errors and a note
+/// where no scratch brackets the force (below the shallowest, above the deepest); failed where the
+/// column has no knot. Case infos (seeds, cost) are kept; `column_notes[c]` (if given) is appended to
+/// every done case's note of column c (e.g. a failed scratch) and to a failed case's reason. The
+/// source's knots, pooled counts and rule are refreshed.
+void invert_scratch_columns(SurrogateTable& table, BelowShallowest rule,
+                            const std::vector<std::string>& column_notes = {});
+
+/// The same table under another rule below the shallowest scratch (its recipe hash says so). A table
+/// not made from scratches is returned as it is.
+SurrogateTable with_below_shallowest_rule(const SurrogateTable& table, BelowShallowest rule);
+
+}  // namespace drillsim
