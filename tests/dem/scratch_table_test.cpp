@@ -1,4 +1,4 @@
-// A table made from scratches (decision 102, cutter_dem/sweep/scratch_inversion.hpp and
+// A table made from scratches (decision 102, core/scratch_inversion.hpp and
 // table_assembly.hpp): monotone regression of the thrust over depth, the origin, linear inversion,
 // forces beyond the deepest scratch said, and the scratches kept in the table file.
 #include <gtest/gtest.h>
