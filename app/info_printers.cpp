@@ -46,7 +46,8 @@ void print_scratch_source(const SurrogateTable& t) {
   const std::size_t nd = src.depth_m.size();
   const std::size_t columns = nd ? src.thrust_N_per_m.size() / nd : 0;
   std::printf("made from %zu scratches (depth control) per column, inverted at the force axis (monotone "
-              "regression, origin, linear; docs/surrogate_table.md):\n", nd);
+              "regression, linear, rule '%s' below the shallowest; docs/surrogate_table.md):\n", nd,
+              src.below_shallowest_rule.c_str());
   for (std::size_t c = 0; c < columns; ++c) {
     // The column's values on the axes after force (row-major over them).
     std::string where;

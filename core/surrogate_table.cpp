@@ -259,15 +259,14 @@ void SurrogateTable::write(const fs::path& file) const {
     w.write("/scratch/mean_thrust_std_N_per_m", src.thrust_std_N_per_m, sshape);
     w.write("/scratch/mean_horizontal_force_N_per_m", src.horizontal_force_N_per_m, sshape);
     w.write("/scratch/mean_horizontal_force_std_N_per_m", src.horizontal_force_std_N_per_m, sshape);
-    w.write_int("/scratch/pooled", src.pooled,
-                std::vector<std::size_t>(sshape.begin() + 1, sshape.end()));
     w.attribute("/scratch/mean_thrust_N_per_m", "dimensions", join(snames, ","));
-    const std::vector<std::size_t> cshape(sshape.begin() + 1, sshape.end());
+    const std::vector<std::size_t> cshape(sshape.begin() + 1, sshape.end());  // per column
+    w.write_int("/scratch/pooled", src.pooled, cshape);
     w.write("/scratch/knot_thrust_min_N_per_m", src.knot_thrust_min_N_per_m, cshape);
     w.write("/scratch/knot_thrust_max_N_per_m", src.knot_thrust_max_N_per_m, cshape);
     w.attribute("/scratch/depth_m", "below_shallowest", src.below_shallowest_rule);
+    w.attribute("/", "made_from", std::string("scratches (depth control), inverted"));
   }
-  if (scratch_source) w.attribute("/", "made_from", std::string("scratches (depth control), inverted"));
 
   w.attribute("/", "kind", std::string(surrogate_table_kind));
   w.attribute("/", "format_version", surrogate_table_format_version);

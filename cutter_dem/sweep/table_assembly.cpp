@@ -1,7 +1,6 @@
 #include "cutter_dem/sweep/table_assembly.hpp"
 
 #include <cmath>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -10,7 +9,6 @@
 #include "core/scratch_table.hpp"
 #include "cutter_dem/code_version.hpp"
 #include "cutter_dem/sweep/seed_rule.hpp"
-#include "cutter_dem/sweep/table_sweep.hpp"
 
 namespace drillsim::dem {
 namespace {
