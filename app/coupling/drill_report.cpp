@@ -35,9 +35,10 @@ void print_drill_report(const DrillReport& r) {
                      r.layout.empty() ? "" : ", bit " + r.layout);
   const std::string head_a = vard ? fmt::format("with VARD ({:.3g} Hz, {:.3g} kN)", r.vard.frequency, r.vard.amplitude / 1e3)
                                   : std::string("this run");
-  out += fmt::format("{:<24}{:>28}{}\n", "", head_a, r.without_tool ? fmt::format("{:>20}", "without VARD") : "");
+  // The second column starts with a space, so a wide figure with its interval never runs into the first.
+  out += fmt::format("{:<24}{:>28}{}\n", "", head_a, r.without_tool ? fmt::format(" {:>23}", "without VARD") : "");
   auto row = [&](const std::string& name, const std::string& va, const std::string& vb) {
-    out += fmt::format("{:<24}{:>28}{}\n", name, va, r.without_tool ? fmt::format("{:>20}", vb) : "");
+    out += fmt::format("{:<24}{:>28}{}\n", name, va, r.without_tool ? fmt::format(" {:>23}", vb) : "");
   };
   const auto& b = r.without_tool ? *r.without_tool : a;
   // A run that does not drill (ROP below bit::no_drilling_rop) has no MSE and no ratio over its ROP.

@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
-from studies import QS, STUDIES  # noqa: E402
+from studies import QS, QS_OTHER_GRAIN, QS_OTHER_GRAIN_TEXT, STUDIES  # noqa: E402
 
 DOC = os.path.join(ROOT, "docs", "fidelity.md")
 
@@ -69,6 +69,24 @@ def rel_error(val, target):
     return (val - target) / abs(target)
 
 
+def stderr_key(figure):
+    """The summary key of a cut figure's standard error (mean_thrust_N_per_m -> mean_thrust_stderr_N_per_m)."""
+    return figure[:-len("_N_per_m")] + "_stderr_N_per_m" if figure.endswith("_N_per_m") else None
+
+
+def stderr_keys(study):
+    return [stderr_key(f) for f in study["figures"] if stderr_key(f)] if study.get("group") == "dem" else []
+
+
+def mean_figures(study, rows):
+    """The mean of each figure over the rows that ran (the reference of a `reference: mean` study)."""
+    out = {}
+    for f in study["figures"]:
+        vals = [r["figs"].get(f) for r in rows if r["rc"] == 0 and r["figs"].get(f) is not None]
+        out[f] = sum(vals) / len(vals) if vals else None
+    return out
+
+
 def run_study(study, args, ctx):
     rows = []
     for v in study["values"]:
@@ -78,7 +96,7 @@ def run_study(study, args, ctx):
         if os.path.exists(os.path.join(ROOT, out, "summary.json")):
             os.remove(os.path.join(ROOT, out, "summary.json"))
         rc, wall, rss, summary, err = run_case(args.binary, study["scene"], sets, out)
-        figs = {k: summary.get(k) for k in study["figures"] + study.get("cost_keys", [])}
+        figs = {k: summary.get(k) for k in study["figures"] + study.get("cost_keys", []) + stderr_keys(study)}
         rows.append({"value": v, "rc": rc, "wall": wall, "rss_mib": rss, "figs": figs, "err": err, "sets": sets})
         print("{:>28} {:>14}: rc={} wall={:.2f}s rss={:.0f}MiB {}".format(study["name"], str(v), rc, wall, rss, figs),
               flush=True)
@@ -91,6 +109,8 @@ def reference_of(study, rows, results):
         for r in results.get(name, {}).get("rows", []):
             if r["value"] == value:
                 return r["figs"], "{} = {} of {}".format("value", value, name)
+    if study.get("reference") == "mean":
+        return mean_figures(study, rows), "the mean of the rows"
     if "reference_row" in study:
         i = study["reference_row"]
         return rows[i]["figs"], "the row {} = {}".format(study["knob"], rows[i]["value"])
@@ -104,6 +124,7 @@ def study_block(study, rows, results):
         results.get(study["name"], {}).get("ran_at", "?"),
         study["scene"], study["knob"], "`, `".join(rows[0]["sets"]) if rows else "", ref_text,
         "exact values given" if exact else ("the default setting" if "reference_row" in study else
+                                            "no setting is finer" if study.get("reference") == "mean" else
                                             "the finest setting")), ""]
     if study.get("note"):
         lines += [study["note"], ""]
@@ -122,18 +143,31 @@ def study_block(study, rows, results):
                 cells.append("n/a")
             else:
                 e = rel_error(val, target)
-                cells.append("{:.4g}".format(val) + (" ({:+.1%})".format(e) if e is not None else ""))
+                se = r["figs"].get(stderr_key(f)) if stderr_key(f) else None
+                cells.append("{:.4g}".format(val) + (" ± {:.2g}".format(se) if se is not None else "") +
+                             (" ({:+.1%})".format(e) if e is not None else ""))
         cost_cells = "".join("{:.3g} | ".format(r["figs"][c]) if r["figs"].get(c) is not None else "n/a | "
                              for c in costs)
         lines.append("| {} | {:.2f} | {:.0f} | {}{} |".format(r["value"], r["wall"], r["rss_mib"], cost_cells,
                                                              " | ".join(cells)))
+    if study.get("reference") == "mean":
+        ok = [r for r in rows if r["rc"] == 0]
+        spread = []
+        for f in study["figures"]:
+            vals = [r["figs"][f] for r in ok if r["figs"].get(f) is not None]
+            if len(vals) > 1:
+                m = sum(vals) / len(vals)
+                sd = math.sqrt(sum((v - m) ** 2 for v in vals) / (len(vals) - 1))
+                spread.append("{} {:.4g}, standard deviation {:.2g} ({:.1%} of the mean; of a {}-seed mean {:.1%})".format(
+                    f, m, sd, sd / abs(m), len(vals), sd / abs(m) / math.sqrt(len(vals))))
+        lines += ["", "Over the {} seeds: ".format(len(ok)) + "; ".join(spread) + "."]
     lines.append("")
     # error against cost
     fig, ax = plt.subplots(figsize=(6, 4))
     for f in study["figures"]:
         xs, ys, labels = [], [], []
         for r in rows:
-            ref_row = rows[study.get("reference_row", -1)]
+            ref_row = None if study.get("reference") == "mean" else rows[study.get("reference_row", -1)]
             if r["rc"] != 0 or (r is ref_row and f not in exact and "reference_study" not in study):
                 continue
             e = rel_error(r["figs"].get(f), exact.get(f, ref.get(f)))
@@ -204,6 +238,8 @@ def budget(results, args, ctx):
     if args.run_budget:
         rc, wall, rss, s, err = run_case(args.binary, QS, [], out)
         results["budget_run"] = {"rc": rc, "wall": wall, "rss_mib": rss, "summary": s, "err": err}
+        rc, wall, rss, s, err = run_case(args.binary, QS, QS_OTHER_GRAIN, os.path.join(args.out, "budget", "other_grain"))
+        results["budget_grain_run"] = {"rc": rc, "wall": wall, "rss_mib": rss, "summary": s, "err": err}
     b = results.get("budget_run")
     if not b or b["rc"] != 0:
         return ["(the budget's quickstart run has not been made or failed: {})".format(b["err"] if b else "not run"), ""]
@@ -243,16 +279,22 @@ def budget(results, args, ctx):
     sources.append(("ODE tolerance (1e-4 vs 1e-7)", knob("string_rtol", "1e-4", "1e-7"), "rtol"))
     sources.append(("string elements (×1 vs ×4)", knob("string_elements", 1, 4), "element_factor"))
     sources.append(("response surface (41×30 vs 81×60)", knob("drill_surface", "41x30", "81x60"), "WOB × rpm points"))
-    # Table grid: the shipped DEM table cannot be remade finer before #12; its proxy is the stated synthetic
-    # law at the DEM table's 4 log force points against 128, on the 8.5 in bit (ROP and MSE only).
-    g4, g128 = row_of(results, "table_force_points_log", 4), row_of(results, "table_force_points_log", 128)
+    # Table grid: the shipped DEM table's force axis is not re-inverted finer yet; its proxy is the stated
+    # synthetic law at 8 log force points (the default table has 9) against 128, on the 8.5 in bit (ROP and MSE).
+    g4, g128 = row_of(results, "table_force_points_log", 8), row_of(results, "table_force_points_log", 128)
     grid = {n: None for n, _ in figs}
     if g4 and g128:
         for n, k in (("ROP", "rop_m_per_h"), ("MSE", "mse_teale_Pa")):
             e = rel_error(g4["figs"].get(k), g128["figs"].get(k))
             grid[n] = abs(e) if e is not None else None
-    sources.append(("table grid (proxy: synthetic law, 4 vs 128 force points)", grid, "bit scene"))
-    sources.append(("DEM grain size", {n: None for n, _ in figs}, "not yet measured: waits for #12"))
+    sources.append(("table grid (proxy: synthetic law, 8 vs 128 force points)", grid, "bit scene"))
+    g = results.get("budget_grain_run")
+    grain = {n: None for n, _ in figs}
+    if g and g["rc"] == 0:
+        for n, k in figs:
+            e = rel_error(g["summary"].get(k), s.get(k))
+            grain[n] = abs(e) if e is not None else (math.inf if s.get(k) or g["summary"].get(k) else None)
+    sources.append(("DEM grain size (R_min 1 vs 0.5 mm)", grain, QS_OTHER_GRAIN_TEXT))
 
     def iv(k, scale, f):
         n = lambda v: f.format(v / scale) if v is not None else "n/a"  # noqa: E731

@@ -3,26 +3,33 @@ Values run cheapest first, finest last; the finest is the reference unless `exac
 of a figure. `sets(value, ctx)`, where given, turns a value into --set strings (and may make files, e.g. a
 table with a given grid); otherwise the value is set on `knob`. `quick: True` studies form `--quick`.
 
-The DEM and table-making knobs (grain size, specimen size, simulated time, timestep safety, seeds,
-dissipation) wait for the cut physics issue (#12): docs/fidelity.md keeps their headings only.
+The DEM knobs (grain size, specimen depth and length, simulated time, timestep safety, seeds, the
+dissipation) are measured on the scratch that makes the shipped tables (group "dem"): the frame-invariant
+scratch (relative damping α 0.7) at 30 MPa, the quickstart's pressure, R_min 1 mm, 2 m/s, seed 1, at the
+deep cut (3 mm) and, for the grain size and seeds, the shallow one (1.5 mm). `reference: "mean"` makes the
+rows' mean the reference (seeds: no seed is finer than another).
 
-Reference cases: the 8.5 in bit (configs/scenes/bit_8in_carthage.yaml) on the shipped DEM table
-(tables/carthage_coarse.h5, the quickstart's table) and the quickstart (configs/scenes/quickstart.yaml),
+Reference cases: the 8.5 in bit (configs/scenes/bit_8in_carthage.yaml) as shipped, on the quickstart's table
+(tables/carthage_scratch_fine.h5), and the quickstart (configs/scenes/quickstart.yaml),
 which drills with the VARD tool and again without it (compare_without_vard), so every quickstart row
 carries both."""
 
 BIT = "configs/scenes/bit_8in_carthage.yaml"
 QS = "configs/scenes/quickstart.yaml"
-# The bit scene on the DEM table the quickstart reads, at the quickstart's BHP (its mud column) and at 120 kN:
-# at the scene's own 60 kN the DEM table does not cut (ROP 0 at every setting, nothing to compare).
-# Intervals off so that the cost is the knob's own.
-BIT_FIXED = ["table=tables/carthage_coarse.h5", "operating.wob=120 kN", "operating.bhp=30.3 MPa", "model.interval=none"]
+# The bit scene as shipped: the quickstart's question (80 kN, 120 rpm, 30.3 MPa) on the table the quickstart
+# reads. Intervals off so that the cost is the knob's own.
+BIT_FIXED = ["model.interval=none"]
 QS_FIXED = ["bit.model.interval=none"]
+# The error budget's grain-size source: the quickstart on the shipped table made at the other grain size
+# (R_min 1 mm; the default is R_min 0.5 mm), its table scene named with it so that the recipe matches.
+QS_OTHER_GRAIN = ["bit.table=tables/carthage_scratch.h5", "bit.table_scene=configs/scenes/table_carthage_scratch.yaml",
+                  "bit.model.interval=none"]
+QS_OTHER_GRAIN_TEXT = "the quickstart on the R_min 1 mm table (tables/carthage_scratch.h5) against the 0.5 mm one"
 BIT_FIGS = ["rop_m_per_h", "tob_N_m", "mse_teale_Pa", "settled_rop_m_per_h"]
 QS_FIGS = ["mean_rop_m_per_h", "tob_mean_N_m", "mse_Pa", "wob_amplitude_N", "without_vard_mean_rop_m_per_h",
            "vard_rop_gain"]
 
-# A stated non-linear cutter law for the table-grid knob (the DEM table cannot be remade finer before #12):
+# A stated non-linear cutter law for the table-grid knob (a DEM table's force axis is not re-inverted finer yet):
 # d = F_ref/(ζ ε) (F/F_ref)^1.5, ε = (120 MPa + 1.5 BHP) (V/1 m/s)^0.03, ζ = 0.6, over the DEM table's force
 # range widened to 20 kN/m – 1 MN/m (25 mm at the top). Depth convex in force, as the DEM's is above its cut threshold.
 SYNTH_LAW = """law:
@@ -58,6 +65,17 @@ def synthetic_table(ctx, force_points, spacing="log", speed_points=9):
     return os.path.relpath(h5, ctx["root"])
 
 
+# The DEM's reference case: one scratch of the shipped tables' model at the quickstart's pressure.
+SCR = "configs/scenes/scratch_carthage_3mm.yaml"
+SCR_FIXED = ["numerics.damping=relative", "loading.pressure=30 MPa"]
+SCR_FIGS = ["mean_horizontal_force_N_per_m", "mean_thrust_N_per_m", "mean_vertical_force_N_per_m"]
+SCR_COST = ["particles", "steps"]
+SCR_NOTE = ("The figures are means over the cut with their standard errors in summary.json ({}); a row's error "
+            "is significant only where it exceeds about twice that standard error. A change of the specimen's "
+            "size or grain size makes a new packing, so those rows carry the packing's scatter too (the seeds "
+            "study gives it).")
+
+
 STUDIES = [
     # ---- bit ------------------------------------------------------------------------------------
     {
@@ -67,10 +85,9 @@ STUDIES = [
         "values": [10, 25, 50, 150, 600, 2400],
         "figures": BIT_FIGS, "cost_keys": ["loaded_microseconds_per_point", "settled_milliseconds_per_point"],
         "note": "The process's wall time is mostly start-up and output; the bit model's own cost per operating point "
-                "is in the last two columns before the figures. The settled ROP moves by up to 25 % from K to K "
-                "without converging: on this table (4 force points, non-monotone at small forces) the settled "
-                "share's least-squares problem has several near-equal optima, and K changes which one the solver "
-                "finds. Read the settled figures on this table as unresolved.",
+                "is in the last two columns before the figures. On the fine scratch table the settled ROP converges "
+                "from K = 150 on; on the earlier 4-point table (carthage_coarse.h5) it moved by up to 25 % from K to "
+                "K without converging (the settled share's least-squares problem had several near-equal optima).",
     },
     {
         "name": "bit_interpolation", "group": "table", "quick": True,
@@ -121,8 +138,7 @@ STUDIES = [
         "values": ["multilinear", "monotone_cubic"],
         "figures": QS_FIGS, "reference_row": 0,
         "note": "Two schemes, no 'finest': the error column is the monotone-cubic value against the multilinear one "
-                "(the default). The monotone-cubic reading of the shipped table does not cut at 80 kN (its ROP is "
-                "numerical noise), so MSE and the gain are n/a there.",
+                "(the default).",
     },
     {
         "name": "drill_surface", "group": "bit", "quick": False,
@@ -154,5 +170,80 @@ STUDIES = [
         "scene": QS, "fixed": QS_FIXED, "knob": "solver.preset",
         "values": ["coarse", "default", "fine"],
         "figures": QS_FIGS,
+    },
+    # ---- DEM (the scratch that makes the shipped tables) ---------------------------------------
+    {
+        "name": "dem_grain_size", "group": "dem", "quick": False,
+        "title": "scratch 1.5 mm, 30 MPa: grain size R_min",
+        "scene": SCR, "fixed": SCR_FIXED + ["loading.depth=1.5 mm"], "knob": "specimen.radius_min",
+        "values": ["1.4 mm", "1 mm", "0.7 mm", "0.5 mm"],
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": SCR_NOTE.format("F_h about ±6 %, the thrust ±10–20 %"),
+    },
+    {
+        "name": "dem_specimen_depth", "group": "dem", "quick": True,
+        "title": "scratch 3 mm, 30 MPa: specimen depth (length 150 mm)",
+        "scene": SCR, "fixed": SCR_FIXED, "knob": "specimen.depth",
+        "values": ["15 mm", "20 mm", "30 mm", "45 mm", "60 mm"],
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": SCR_NOTE.format("F_h about ±6 %, the thrust ±10 %"),
+    },
+    {
+        "name": "dem_specimen_length", "group": "dem", "quick": True,
+        "title": "scratch 3 mm, 30 MPa: specimen length (depth 30 mm, 80 mm of cut)",
+        "scene": SCR, "fixed": SCR_FIXED, "knob": "specimen.length",
+        "values": ["120 mm", "150 mm", "200 mm", "300 mm"],
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": SCR_NOTE.format("F_h about ±6 %, the thrust ±10 %"),
+    },
+    {
+        "name": "dem_cut_length", "group": "dem", "quick": False,
+        "title": "scratch 3 mm, 30 MPa: simulated time (cut length at 2 m/s; specimen 400 x 30 mm)",
+        "scene": SCR, "fixed": SCR_FIXED + ["specimen.length=400 mm"], "knob": "stop.duration",
+        "values": ["0.01 s", "0.02 s", "0.04 s", "0.08 s", "0.16 s"],
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": SCR_NOTE.format("which shrink as the cut lengthens") +
+                " Every row is the same specimen; the shorter cuts are the longer cut's first part.",
+    },
+    {
+        "name": "dem_timestep_safety", "group": "dem", "quick": True,
+        "title": "scratch 3 mm, 30 MPa: timestep safety (fraction of the critical step)",
+        "scene": SCR, "fixed": SCR_FIXED, "knob": "numerics.timestep_safety",
+        "values": [0.95, 0.8, 0.6, 0.4, 0.25],
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": SCR_NOTE.format("F_h about ±6 %, the thrust ±10 %") +
+                " The packing is the same in every row; a different step is a different trajectory of a chaotic "
+                "system, so the rows also differ by about the run's own standard error.",
+    },
+    {
+        "name": "dem_seeds_deep", "group": "dem", "quick": True,
+        "title": "scratch 3 mm, 30 MPa: specimen seed",
+        "scene": SCR, "fixed": SCR_FIXED, "knob": "material.seed",
+        "values": [1, 2, 3, 4, 5, 6], "reference": "mean",
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": "Each row is one packing; the error column is the row's distance from the mean of the six. The "
+                "standard deviation over seeds (below) is what one seed's figure is uncertain by; a table point "
+                "with n seeds carries it over √n.",
+    },
+    {
+        "name": "dem_seeds_shallow", "group": "dem", "quick": False,
+        "title": "scratch 1.5 mm, 30 MPa: specimen seed",
+        "scene": SCR, "fixed": SCR_FIXED + ["loading.depth=1.5 mm"], "knob": "material.seed",
+        "values": [1, 2, 3, 4, 5, 6], "reference": "mean",
+        "figures": SCR_FIGS, "cost_keys": SCR_COST,
+        "note": "As the deep cut's seeds, at the shallow cut.",
+    },
+    {
+        "name": "dem_dissipation", "group": "dem", "quick": False,
+        "title": "scratch 3 mm, 30 MPa: the dissipation (kind and parameter)",
+        "scene": SCR, "fixed": ["loading.pressure=30 MPa"], "knob": "numerics",
+        "values": ["relative 0.5", "relative 0.7", "relative 0.9", "dashpots 0.2", "dashpots 0.3", "dashpots 0.7"],
+        "sets": lambda v, ctx: (["numerics.damping=relative", "numerics.local_damping=" + v.split()[1]]
+                                if v.startswith("relative") else
+                                ["numerics.damping=dashpots", "numerics.restitution=" + v.split()[1]]),
+        "figures": SCR_FIGS, "cost_keys": SCR_COST, "reference_row": 1,
+        "note": "A physical choice rather than a fidelity knob (docs/dem.md, \"Dissipation\"): the error column is "
+                "each setting's distance from the shipped tables' (relative α 0.7). Both kinds damp only relative "
+                "motion (frame-invariant).",
     },
 ]

@@ -7,7 +7,7 @@
 # cutter law, tables/synthetic_carthage.yaml) is for tests and for users who state a law:
 #   --set table=tables/synthetic_carthage.h5   (every output then says SYNTHETIC in its first line)
 scene: bit
-table: ../../tables/carthage_scratch.h5     # the default: the DEM table from scratches (0.02-1 MN/m, 1-3.5 m/s, 5-45 MPa)
+table: ../../tables/carthage_scratch_fine.h5   # the default: the DEM table from scratches, R_min 0.5 mm (0.02-1 MN/m, 1-3.5 m/s, 5-45 MPa)
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: 80 kN
@@ -21,7 +21,8 @@ model:
                             # 25 % between ring counts without converging: its figures are unresolved there.
   interpolation: multilinear  # or monotone_cubic: on the DEM table (4 force points) ROP 0.17 vs 3.33 m/h at
                               # 120 kN; the intervals carry this difference (interval: {spread_k, interpolation})
-  clamp: false              # a WOB beyond the table's force range is an error (drillsim info says so first)
+  clamp: true               # the settled share loads the gauge cutter to 2.5 MN/m at 80 kN on the fine table,
+                            # above its 1 MN/m: clamped, counted and warned (false: an error naming the cutter)
   low_speed: clamp          # near-axis rings below the table's lowest speed use that speed (counted)
   load_share: equal
   settle: true

@@ -1,6 +1,6 @@
 # The quickstart: Carthage limestone, the shipped DEM surrogate table made from frame-invariant
-# scratches at 5-45 MPa (tables/carthage_scratch.h5, decision 103; its figures here read the table
-# below its shallowest scratch, the line from the origin: the report warns of it),
+# scratches of 0.5-3 mm at 5-45 MPa, R_min 0.5 mm (tables/carthage_scratch_fine.h5, decisions 103 and
+# 106; what part of its work reads the table below its shallowest scratch, the report says),
 # the 8.5 in six-blade PDC bit on the 2500 m field string, drilling at 80 kN and 120 rpm under
 # the bottomhole pressure of its mud column (30.3 MPa), with an axial oscillation (VARD) tool at 16 Hz — and the same string
 # again without it.
@@ -8,14 +8,14 @@
 # It prints a short report (ROP, MSE, torque, stability verdicts, the VARD gain) and draws its plots
 # into out/quickstart/. No DEM runs here: the table serves, and it holds the recipe of its table
 # scene, so it is reused (were it missing or made from other inputs, the table scene would remake
-# it first: about 40 minutes on 2 cores). See configs/scenes/drill_dem_check.yaml for the DEM check.
+# it first: about 1.5 hours on 2 cores). See configs/scenes/drill_dem_check.yaml for the DEM check.
 scene: drill
 drillstring: ../drillstrings/field_2500m.yaml
 bit:
   kind: bit_model
   layout: ../bits/pdc_8.5in_6blade.yaml
-  table: ../../tables/carthage_scratch.h5
-  table_scene: table_carthage_scratch.yaml
+  table: ../../tables/carthage_scratch_fine.h5
+  table_scene: table_carthage_scratch_fine.yaml
   model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
   # rings: coarse/default/fine give the same ROP, MSE and gain within 0.02 % here (the ODE dominates the cost).
   # The report's intervals (the table's standard error and the interpolation difference, 6 more drill runs,

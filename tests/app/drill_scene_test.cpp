@@ -83,12 +83,14 @@ TEST(DrillScene, UnknownSectionKindIsBadInputNamingTheKey) {
 
 // Speed work on the drillstring solver keeps the quickstart's answers (issue 17, item 3; the field
 // and stick-slip scenes: tests/drillstring/drill_regression_test.cpp, which states the rule). Pinned:
-// the unmodified solver (revision 8dad3bb) on the quickstart shortened to 8 s (steady from 3 s).
+// the quickstart shortened to 8 s (steady from 3 s) on its present table (re-pinned at each new shipped
+// table; first pinned on the unmodified solver, revision 8dad3bb).
 // Tolerance: twice the larger of the distance to rtol 1e-7 and the spread under atol × 0.9 / 1.1,
-// at least 2e-4. Measured (rtol 1e-4 / 1e-7 / atol ×0.9 / ×1.1): ROP with the tool 0.720617 / 0.721852 /
-// 0.717151 / 0.720273 m/h; WOB amplitude 21285.9 / 21346.0 / 21116.9 / 21269.4 N; transmissibility
-// 0.709531 / 0.711534 / 0.703897 / 0.708979; bit-speed swing 0.0474690 / 0.0474652 / 0.0476121 /
-// 0.0475844; WOB mean 79999.04 N and the run without the tool (ROP 0.431008 m/h, WOB 80 kN) alike in all.
+// at least 2e-4. Measured on the fine scratch table (rtol 1e-4 / 1e-7 / atol ×0.9 / ×1.1): ROP with the
+// tool 46.2388 / 46.2207 / 46.2448 / 46.2374 m/h; WOB amplitude 20925 / 21038 / 20897 / 20954 N;
+// transmissibility 0.69751 / 0.70125 / 0.69658 / 0.69847; stick-slip severity 0.34145 / 0.33832 /
+// 0.33929 / 0.33926 (so 1.9e-2); WOB mean 80028.9 N and the run without the tool (ROP 49.0908 m/h,
+// WOB 80 kN) alike in all.
 // The table bit's multilinear kinks make the figures move more with atol than the analytic bit's.
 TEST(DrillScene, QuickstartKeepsItsFiguresWithAndWithoutTheTool) {
   namespace fs = std::filesystem;
@@ -107,14 +109,15 @@ TEST(DrillScene, QuickstartKeepsItsFiguresWithAndWithoutTheTool) {
   auto expect_within = [&](const char* key, double pinned, double relative) {
     EXPECT_NEAR(summary.number(key), pinned, relative * std::abs(pinned)) << key;
   };
-  // Pinned on the shipped table made from scratches (tables/carthage_scratch.h5, decisions 103-104:
-  // rule `extend` below its shallowest scratch; the figures of the earlier table, carthage_coarse.h5,
-  // were ROP 0.7206 / 0.4310 m/h).
-  expect_within("mean_rop_m_per_h", 7.564844, 1e-2);
-  expect_within("wob_mean_N", 79969.17, 2e-4);
-  expect_within("wob_amplitude_N", 21189.14, 1.6e-2);
-  expect_within("vard_transmissibility", 0.706305, 1.6e-2);
-  expect_within("stick_slip_severity", 0.1240555, 6e-3);
-  expect_within("without_vard_mean_rop_m_per_h", 2.592223, 2e-4);
+  // Pinned on the shipped fine table made from scratches (tables/carthage_scratch_fine.h5, R_min 0.5 mm,
+  // decision 106: the quickstart's cutters read its measured scratches, none below the shallowest). The
+  // figures of the earlier tables: carthage_scratch.h5 (R_min 1 mm, rule `extend`) ROP 7.5648 / 2.5922 m/h,
+  // carthage_coarse.h5 (local damping) 0.7206 / 0.4310 m/h.
+  expect_within("mean_rop_m_per_h", 46.23884, 1e-2);
+  expect_within("wob_mean_N", 80028.93, 2e-4);
+  expect_within("wob_amplitude_N", 20925.24, 1.6e-2);
+  expect_within("vard_transmissibility", 0.697508, 1.6e-2);
+  expect_within("stick_slip_severity", 0.3414472, 1.9e-2);
+  expect_within("without_vard_mean_rop_m_per_h", 49.09080, 2e-4);
   expect_within("without_vard_wob_mean_N", 80000.0, 2e-4);
 }

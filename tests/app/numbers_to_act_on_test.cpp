@@ -38,7 +38,7 @@ TEST(NumbersToActOn, BitSceneBeyondTheTableWithClampRunsSettledCountsAndWarns) {
   EXPECT_TRUE(contains(r.output, "warning: table range:")) << r.output;
   // Without clamping the same point is refused, naming a cutter and the axis.
   const auto strict = run_drillsim("run " + kScenes + "bit_8in_carthage.yaml --quiet --no-plots --out " +
-                                   scratch("strict").string() + " --set operating.wob=\"2 MN\"");
+                                   scratch("strict").string() + " --set operating.wob=\"2 MN\" --set model.clamp=false");
   EXPECT_EQ(strict.exit_code, 1) << strict.output;
   EXPECT_TRUE(contains(strict.output, "cutter 1 (")) << strict.output;
   EXPECT_TRUE(contains(strict.output, "force_N_per_m")) << strict.output;

@@ -198,18 +198,34 @@ TEST(ShippedTable, HoldsTheRecipeOfItsScene) {
   EXPECT_EQ(t.cases_failed(), 0u) << "the shipped table has failed cases";
 }
 
-// The shipped table made from scratches (decision 103) is what its scene makes, and keeps the
-// scratches it was inverted from; every value it holds that no scratch brackets says so.
-TEST(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
-  const std::string scene = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/table_carthage_scratch.yaml";
+// The shipped tables made from scratches (decisions 103 and 106: R_min 1 mm, 1.5-6 mm; R_min 0.5 mm,
+// 0.5-3 mm): each is what its scene makes, and keeps the scratches it was inverted from; every value
+// it holds that no scratch brackets says so.
+struct ShippedScratch {
+  const char* scene;
+  const char* table;
+  std::size_t depths;
+  friend void PrintTo(const ShippedScratch& s, std::ostream* os) { *os << s.table; }
+};
+
+class ShippedScratchTable : public ::testing::TestWithParam<ShippedScratch> {};
+
+INSTANTIATE_TEST_SUITE_P(BothGrainSizes, ShippedScratchTable,
+                         ::testing::Values(ShippedScratch{"table_carthage_scratch.yaml", "carthage_scratch.h5", 3},
+                                           ShippedScratch{"table_carthage_scratch_fine.yaml",
+                                                          "carthage_scratch_fine.h5", 4}),
+                         [](const auto& info) { return std::string(info.param.depths == 3 ? "Rmin1mm" : "Rmin05mm"); });
+
+TEST_P(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
+  const std::string scene = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/" + GetParam().scene;
   const auto r = run_drillsim("validate " + scene);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const SurrogateTable t = SurrogateTable::read(std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch.h5");
+  const SurrogateTable t = SurrogateTable::read(std::string(DRILLSIM_SOURCE_DIR) + "/tables/" + GetParam().table);
   EXPECT_NE(r.output.find("(recipe " + t.recipe_hash + ")"), std::string::npos)
       << "the shipped table holds recipe " << t.recipe_hash << "; the scene says: " << r.output;
   EXPECT_EQ(t.cases_failed(), 0u);
   ASSERT_TRUE(t.scratch_source.has_value());
-  EXPECT_EQ(t.scratch_source->depth_m.size(), 3u);
+  EXPECT_EQ(t.scratch_source->depth_m.size(), GetParam().depths);
   // Depth does not fall as the force rises along any column (the inversion is monotone by construction).
   const std::size_t nF = t.axis(drillsim::table_axis::force).size(), columns = t.case_count() / nF;
   for (std::size_t c = 0; c < columns; ++c)
@@ -227,10 +243,10 @@ TEST(ShippedScratchTable, HoldsTheRecipeOfItsSceneAndItsScratches) {
   }
 }
 
-// Re-inverting the shipped table from the scratches it keeps gives it back bit for bit under its own
+// Re-inverting a shipped scratch table from the scratches it keeps gives it back bit for bit under its own
 // rule; under the other rule only the cases below the shallowest scratch change (decision 104).
-TEST(ShippedScratchTable, ReinvertedFromItsScratchesUnderItsRuleIsItselfAndTheOtherRuleMovesOnlyTheNotedLowEnd) {
-  const SurrogateTable t = SurrogateTable::read(std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch.h5");
+TEST_P(ShippedScratchTable, ReinvertedFromItsScratchesUnderItsRuleIsItselfAndTheOtherRuleMovesOnlyTheNotedLowEnd) {
+  const SurrogateTable t = SurrogateTable::read(std::string(DRILLSIM_SOURCE_DIR) + "/tables/" + GetParam().table);
   ASSERT_TRUE(t.scratch_source.has_value());
   ASSERT_EQ(t.scratch_source->below_shallowest_rule, "extend");
   const SurrogateTable same = drillsim::with_below_shallowest_rule(t, drillsim::BelowShallowest::extend);
