@@ -82,4 +82,29 @@ SurrogateTable with_below_shallowest_rule(const SurrogateTable& table, BelowShal
   return t;
 }
 
+SurrogateTable reinverted_at(const SurrogateTable& table, const std::vector<double>& forces, BelowShallowest rule) {
+  if (!table.scratch_source) throw std::logic_error("reinverted_at: the table keeps no scratches");
+  std::vector<TableAxis> axes = table.axes();
+  axes.front().values = forces;
+  SurrogateTable t(axes);
+  t.code_version = table.code_version;  // the scratches' DEM code; the rest says who re-inverted them
+  t.scratch_source = table.scratch_source;
+  const ScratchSource& src = *t.scratch_source;
+  const std::size_t columns = table.case_count() / table.axes().front().size();
+  std::vector<std::string> notes(columns);
+  for (std::size_t c = 0; c < columns; ++c) {
+    for (std::size_t i = 0; i < src.depth_m.size(); ++i)
+      if (!std::isfinite(src.thrust_N_per_m[i * columns + c]))
+        notes[c] += fmt::format("{}scratch at d = {:g} m failed", notes[c].empty() ? "" : "; ", src.depth_m[i]);
+    TableCase column = table.case_info(c);  // the column's account (seeds, cost) is on each of its cases
+    if (column.status == CaseStatus::pending) continue;
+    column.status = CaseStatus::failed;  // until invert_scratch_columns sets the values
+    column.note.clear();
+    column.failure_reason.clear();
+    for (std::size_t j = 0; j < forces.size(); ++j) t.set_failed(j * columns + c, column);
+  }
+  invert_scratch_columns(t, rule, notes);
+  return t;
+}
+
 }  // namespace drillsim

@@ -30,4 +30,11 @@ void invert_scratch_columns(SurrogateTable& table, BelowShallowest rule,
 /// not made from scratches is returned as it is.
 SurrogateTable with_below_shallowest_rule(const SurrogateTable& table, BelowShallowest rule);
 
+/// The same scratches inverted at another force axis (`forces`, ascending, > 0) under `rule`: the
+/// scratches' other axes kept, each case's seeds and cost taken from its column, a failed scratch
+/// named in its column's notes. No DEM run: a table scene whose force axis or rule changed makes its
+/// table this way (decision 108). Provenance (recipe, hash) is the caller's to set; the code version
+/// stays the scratches'. Throws std::logic_error when `table` keeps no scratches.
+SurrogateTable reinverted_at(const SurrogateTable& table, const std::vector<double>& forces, BelowShallowest rule);
+
 }  // namespace drillsim

@@ -7,6 +7,7 @@
 #include "core/hash.hpp"
 #include "core/hdf5_io.hpp"
 #include "core/progress.hpp"
+#include "core/scratch_table.hpp"
 #include "core/surrogate_table.hpp"
 #include "cutter_dem/code_version.hpp"
 #include "cutter_dem/sweep/table_sweep_run.hpp"
@@ -58,10 +59,43 @@ TableOutcome reuse(const TablePlan& plan) {
   out.cases_failed = existing.cases_failed();
   return out;
 }
+// A table made from the same scratches (the file's recipe is this sweep's runs recipe followed by
+// another force axis or rule): re-inverting it gives what a new sweep would, with no DEM run
+// (decision 108). Its scratches' means are in the file; their runs may long be gone.
+bool can_reinvert(const TablePlan& plan) {
+  const dem::TableSweepSetup& s = plan.sweep;
+  if (!s.from_scratches || !fs::exists(s.output)) return false;
+  try {
+    const SurrogateTable t = SurrogateTable::read(s.output);
+    const std::string runs = dem::table_runs_recipe(s);
+    return t.scratch_source.has_value() && t.recipe.size() > runs.size() && t.recipe.compare(0, runs.size(), runs) == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+TableOutcome reinvert(const TablePlan& plan, const RunContext& ctx) {
+  const dem::TableSweepSetup& s = plan.sweep;
+  const SurrogateTable old = SurrogateTable::read(s.output);
+  SurrogateTable t = reinverted_at(old, s.forces, s.below_shallowest);
+  t.recipe = plan.recipe;
+  t.recipe_hash = plan.hash;
+  if (ctx.process == 0) t.write(s.output);
+  barrier();
+  inform(fmt::format("table: {} re-inverted from the {} scratches it keeps at {} forces (rule '{}'; recipe {} -> {}); no "
+                     "DEM run", s.output.string(), old.scratch_source->depth_m.size() * (old.case_count() /
+                     old.axes().front().size()), s.forces.size(), to_string(s.below_shallowest), old.recipe_hash,
+                     plan.hash));
+  TableOutcome out;
+  out.reinverted = true;
+  out.cases_failed = t.cases_failed();
+  return out;
+}
 }  // namespace
 
 TableOutcome make_table(const TablePlan& plan, const RunContext& ctx) {
   if (agreed(plan.table_is_current())) return reuse(plan);
+  if (agreed(can_reinvert(plan))) return reinvert(plan, ctx);
   // The sweep, with this run's processes: MPI's barrier and agreement, or a single process's.
   const dem::SweepProcesses processes{ctx.process, ctx.process_count, ctx.threads, barrier, agreed};
   const dem::TableSweepOutcome o = dem::run_table_sweep(

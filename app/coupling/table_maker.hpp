@@ -30,6 +30,7 @@ struct TablePlan {
 /// What making the table took.
 struct TableOutcome {
   bool reused = false;                 // the file already held the recipe
+  bool reinverted = false;             // the file's scratches re-inverted at a new force axis or rule (no DEM run)
   std::size_t runs_ran = 0;            // by all processes
   std::size_t runs_ran_here = 0;       // by this process (process 0 with MPI)
   std::size_t runs_resumed = 0;        // finished before this start (a resumed sweep)
@@ -42,7 +43,9 @@ struct TableOutcome {
 /// The recipe hash stored in a table file; "" when there is none or the file is unreadable.
 std::string table_file_hash(const std::filesystem::path& file);
 
-/// Reuses or makes the table `plan.sweep.output`. Every process calls it; only process 0 writes.
+/// Reuses or makes the table `plan.sweep.output`. Every process calls it; only process 0 writes. A table
+/// made from the same scratches with another force axis or rule is re-inverted from them instead of
+/// swept again (decision 108).
 TableOutcome make_table(const TablePlan& plan, const RunContext& ctx);
 
 }  // namespace drillsim::app

@@ -45,9 +45,10 @@ class TableScene : public Scene {
     const TableOutcome o = make_table(plan_, ctx);
     if (plan_.sweep.plan.adaptive.on() && fs::exists(plan_.sweep.output)) adaptive_seed_summary(summary);
     summary.set("reused", o.reused);
+    summary.set("reinverted", o.reinverted);
     summary.set("runs_ran", o.runs_ran);
     summary.set("cases_failed", o.cases_failed);
-    if (o.reused) return;
+    if (o.reused || o.reinverted) return;
     summary.set("runs_resumed", o.runs_resumed);
     summary.set("runs_ran_by_this_process", o.runs_ran_here);
     summary.set("sweep_wall_seconds", o.sweep_wall_seconds);

@@ -264,3 +264,54 @@ TEST_P(ShippedScratchTable, ReinvertedFromItsScratchesUnderItsRuleIsItselfAndThe
   EXPECT_GT(moved, 0u);
   EXPECT_NE(other.recipe_hash, t.recipe_hash);
 }
+
+// A table scene whose scratches are already in its table file but whose force axis (or rule below
+// the shallowest scratch) differs is re-inverted from them: no DEM run, and the table a sweep would
+// give (decision 108). Here: the shipped fine table at 17 log forces instead of 9 — every other
+// force is one of the 9, and reads the same — then under the other rule.
+TEST(TableScene, ANewForceAxisOrRuleIsReinvertedFromTheScratchesTheTableKeepsWithoutADemRun) {
+  const fs::path d = scratch("reinvert");
+  const fs::path file = d / "t.h5";
+  fs::copy_file(std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch_fine.h5", file);
+  const SurrogateTable before = SurrogateTable::read(file);
+  const std::string scene = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/table_carthage_scratch_fine.yaml";
+  const std::string base = " --quiet --no-plots --set output=" + file.string();
+  const auto r = run_drillsim("run " + scene + base + " --out " + (d / "out").string() +
+                              " --set 'grid.force={from: 0.02 MN/m, to: 1 MN/m, points: 17, spacing: log}'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary_of(d);
+  EXPECT_TRUE(s.at("reinverted").get<bool>());
+  EXPECT_EQ(s.at("runs_ran").get<int>(), 0);
+  const SurrogateTable after = SurrogateTable::read(file);
+  EXPECT_EQ(after.recipe_hash, s.at("recipe_hash").get<std::string>());  // the scene's own recipe: reused next time
+  ASSERT_EQ(after.axis(drillsim::table_axis::force).size(), 17u);
+  const std::size_t columns = before.case_count() / 9;
+  ASSERT_EQ(after.case_count(), 17 * columns);
+  for (std::size_t j = 0; j < 9; ++j)
+    for (std::size_t c = 0; c < columns; ++c) {
+      const auto& a = before.values(j * columns + c);
+      const auto& b = after.values(2 * j * columns + c);
+      EXPECT_NEAR(b.cut_depth_m, a.cut_depth_m, 1e-12 * (1 + std::abs(a.cut_depth_m))) << j << " " << c;
+      EXPECT_NEAR(b.horizontal_force_N_per_m, a.horizontal_force_N_per_m, 1e-9 * a.horizontal_force_N_per_m);
+      EXPECT_EQ(after.case_info(2 * j * columns + c).seeds, before.case_info(j * columns + c).seeds);
+    }
+  // Run again: now current, reused.
+  const auto again = run_drillsim("run " + scene + base + " --out " + (d / "again" / "out").string() +
+                                  " --set 'grid.force={from: 0.02 MN/m, to: 1 MN/m, points: 17, spacing: log}'");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(summary_of(d / "again").at("reused").get<bool>());
+  // The other rule, on the original axis: only cases below the shallowest scratch move.
+  const auto o = run_drillsim("run " + scene + base + " --out " + (d / "origin" / "out").string() +
+                              " --set 'inversion={below_shallowest: origin}'");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_TRUE(summary_of(d / "origin").at("reinverted").get<bool>());
+  const SurrogateTable origin = SurrogateTable::read(file);
+  ASSERT_EQ(origin.case_count(), before.case_count());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < before.case_count(); ++i)
+    if (origin.values(i).cut_depth_m != before.values(i).cut_depth_m) {
+      ++moved;
+      EXPECT_NE(before.case_info(i).note.find("below the shallowest scratch"), std::string::npos) << i;
+    }
+  EXPECT_GT(moved, 0u);
+}
