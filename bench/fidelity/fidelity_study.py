@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
-from studies import QS, QS_OTHER_GRAIN, QS_OTHER_GRAIN_TEXT, STUDIES  # noqa: E402
+from studies import QS, QS_TABLE_SOURCES, STUDIES  # noqa: E402
 
 DOC = os.path.join(ROOT, "docs", "fidelity.md")
 
@@ -238,8 +238,14 @@ def budget(results, args, ctx):
     if args.run_budget:
         rc, wall, rss, s, err = run_case(args.binary, QS, [], out)
         results["budget_run"] = {"rc": rc, "wall": wall, "rss_mib": rss, "summary": s, "err": err}
-        rc, wall, rss, s, err = run_case(args.binary, QS, QS_OTHER_GRAIN, os.path.join(args.out, "budget", "other_grain"))
-        results["budget_grain_run"] = {"rc": rc, "wall": wall, "rss_mib": rss, "summary": s, "err": err}
+        runs = {}
+        for i, (name, _, sets, ref_sets) in enumerate(QS_TABLE_SOURCES):
+            for tag, st in (("compared", sets), ("reference", ref_sets)):
+                if st is None:
+                    continue
+                rc, wall, rss, s_, err = run_case(args.binary, QS, st, os.path.join(args.out, "budget", "table_{}_{}".format(i, tag)))
+                runs.setdefault(name, {})[tag] = {"rc": rc, "summary": s_, "err": err}
+        results["budget_table_runs"] = runs
     b = results.get("budget_run")
     if not b or b["rc"] != 0:
         return ["(the budget's quickstart run has not been made or failed: {})".format(b["err"] if b else "not run"), ""]
@@ -288,13 +294,15 @@ def budget(results, args, ctx):
             e = rel_error(g4["figs"].get(k), g128["figs"].get(k))
             grid[n] = abs(e) if e is not None else None
     sources.append(("table grid (proxy: synthetic law, 8 vs 128 force points)", grid, "bit scene"))
-    g = results.get("budget_grain_run")
-    grain = {n: None for n, _ in figs}
-    if g and g["rc"] == 0:
-        for n, k in figs:
-            e = rel_error(g["summary"].get(k), s.get(k))
-            grain[n] = abs(e) if e is not None else (math.inf if s.get(k) or g["summary"].get(k) else None)
-    sources.append(("DEM grain size (R_min 1 vs 0.5 mm)", grain, QS_OTHER_GRAIN_TEXT))
+    for name, how, _, ref_sets in QS_TABLE_SOURCES:
+        g = results.get("budget_table_runs", {}).get(name, {})
+        comp, ref = g.get("compared"), (g.get("reference") if ref_sets is not None else {"rc": 0, "summary": s})
+        share = {n: None for n, _ in figs}
+        if comp and ref and comp["rc"] == 0 and ref["rc"] == 0:
+            for n, k in figs:
+                e = rel_error(comp["summary"].get(k), ref["summary"].get(k))
+                share[n] = abs(e) if e is not None else (math.inf if ref["summary"].get(k) or comp["summary"].get(k) else None)
+        sources.append((name, share, how))
 
     def iv(k, scale, f):
         n = lambda v: f.format(v / scale) if v is not None else "n/a"  # noqa: E731

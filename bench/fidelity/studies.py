@@ -20,11 +20,20 @@ QS = "configs/scenes/quickstart.yaml"
 # reads. Intervals off so that the cost is the knob's own.
 BIT_FIXED = ["model.interval=none"]
 QS_FIXED = ["bit.model.interval=none"]
-# The error budget's grain-size source: the quickstart on the shipped table made at the other grain size
-# (R_min 1 mm; the default is R_min 0.5 mm), its table scene named with it so that the recipe matches.
-QS_OTHER_GRAIN = ["bit.table=tables/carthage_scratch.h5", "bit.table_scene=configs/scenes/table_carthage_scratch.yaml",
-                  "bit.model.interval=none"]
-QS_OTHER_GRAIN_TEXT = "the quickstart on the R_min 1 mm table (tables/carthage_scratch.h5) against the 0.5 mm one"
+# The error budget's table sources: the quickstart on another shipped table against the quickstart on a
+# reference (None: the scene as shipped), each table named with its table scene so that the recipe matches.
+# Each entry: (source name, how, sets of the compared run, sets of the reference run or None).
+def qs_on(table, scene):
+    return ["bit.table=tables/" + table, "bit.table_scene=configs/scenes/" + scene, "bit.model.interval=none"]
+
+
+QS_TABLE_SOURCES = [
+    ("DEM grain size (R_min 1 vs 0.5 mm)",
+     "the quickstart on the R_min 1 mm table (tables/carthage_scratch.h5) against the 0.5 mm one, both with the pile "
+     "kept",
+     qs_on("carthage_scratch.h5", "table_carthage_scratch.yaml"),
+     qs_on("carthage_scratch_fine.h5", "table_carthage_scratch_fine.yaml")),
+]
 BIT_FIGS = ["rop_m_per_h", "tob_N_m", "mse_teale_Pa", "settled_rop_m_per_h"]
 QS_FIGS = ["mean_rop_m_per_h", "tob_mean_N_m", "mse_Pa", "wob_amplitude_N", "without_vard_mean_rop_m_per_h",
            "vard_rop_gain"]
