@@ -33,6 +33,10 @@ QS_TABLE_SOURCES = [
      "kept",
      qs_on("carthage_scratch.h5", "table_carthage_scratch.yaml"),
      qs_on("carthage_scratch_fine.h5", "table_carthage_scratch_fine.yaml")),
+    ("debris rule (pile kept vs flushed)",
+     "the quickstart on the fine table made with the loose debris above the surface flushed "
+     "(tables/carthage_scratch_fine_flushed.h5) against the default, which keeps it",
+     qs_on("carthage_scratch_fine_flushed.h5", "table_carthage_scratch_fine_flushed.yaml"), None),
 ]
 BIT_FIGS = ["rop_m_per_h", "tob_N_m", "mse_teale_Pa", "settled_rop_m_per_h"]
 QS_FIGS = ["mean_rop_m_per_h", "tob_mean_N_m", "mse_Pa", "wob_amplitude_N", "without_vard_mean_rop_m_per_h",
