@@ -1,5 +1,7 @@
 #include "app/coupling/table_maker.hpp"
 
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "app/mpi_session.hpp"
@@ -62,30 +64,29 @@ TableOutcome reuse(const TablePlan& plan) {
 // A table made from the same scratches (the file's recipe is this sweep's runs recipe followed by
 // another force axis or rule): re-inverting it gives what a new sweep would, with no DEM run
 // (decision 108). Its scratches' means are in the file; their runs may long be gone.
-bool can_reinvert(const TablePlan& plan) {
+std::optional<SurrogateTable> reinvertible_table(const TablePlan& plan) {
   const dem::TableSweepSetup& s = plan.sweep;
-  if (!s.from_scratches || !fs::exists(s.output)) return false;
+  if (!s.from_scratches || !fs::exists(s.output)) return std::nullopt;
   try {
-    const SurrogateTable t = SurrogateTable::read(s.output);
+    SurrogateTable t = SurrogateTable::read(s.output);
     const std::string runs = dem::table_runs_recipe(s);
-    return t.scratch_source.has_value() && t.recipe.size() > runs.size() && t.recipe.compare(0, runs.size(), runs) == 0;
+    if (t.scratch_source && t.recipe.size() > runs.size() && t.recipe.compare(0, runs.size(), runs) == 0) return t;
   } catch (const std::exception&) {
-    return false;
   }
+  return std::nullopt;
 }
 
-TableOutcome reinvert(const TablePlan& plan, const RunContext& ctx) {
+TableOutcome reinvert(const TablePlan& plan, const SurrogateTable& old, const RunContext& ctx) {
   const dem::TableSweepSetup& s = plan.sweep;
-  const SurrogateTable old = SurrogateTable::read(s.output);
   SurrogateTable t = reinverted_at(old, s.forces, s.below_shallowest);
   t.recipe = plan.recipe;
   t.recipe_hash = plan.hash;
   if (ctx.process == 0) t.write(s.output);
   barrier();
-  inform(fmt::format("table: {} re-inverted from the {} scratches it keeps at {} forces (rule '{}'; recipe {} -> {}); no "
-                     "DEM run", s.output.string(), old.scratch_source->depth_m.size() * (old.case_count() /
-                     old.axes().front().size()), s.forces.size(), to_string(s.below_shallowest), old.recipe_hash,
-                     plan.hash));
+  const std::size_t points = old.scratch_source->depth_m.size() * (old.case_count() / old.axes().front().size());
+  inform(fmt::format("table: {} re-inverted from the {} scratch points (seeds averaged) it keeps at {} forces (rule "
+                     "'{}'; recipe {} -> {}); no DEM run", s.output.string(), points, s.forces.size(),
+                     to_string(s.below_shallowest), old.recipe_hash, plan.hash));
   TableOutcome out;
   out.reinverted = true;
   out.cases_failed = t.cases_failed();
@@ -95,7 +96,10 @@ TableOutcome reinvert(const TablePlan& plan, const RunContext& ctx) {
 
 TableOutcome make_table(const TablePlan& plan, const RunContext& ctx) {
   if (agreed(plan.table_is_current())) return reuse(plan);
-  if (agreed(can_reinvert(plan))) return reinvert(plan, ctx);
+  if (const std::optional<SurrogateTable> old = reinvertible_table(plan); agreed(old.has_value())) {
+    if (old) return reinvert(plan, *old, ctx);
+    throw SimulationError("table: process 0 re-inverts " + plan.sweep.output.string() + ", which this process cannot read");
+  }
   // The sweep, with this run's processes: MPI's barrier and agreement, or a single process's.
   const dem::SweepProcesses processes{ctx.process, ctx.process_count, ctx.threads, barrier, agreed};
   const dem::TableSweepOutcome o = dem::run_table_sweep(
