@@ -116,8 +116,9 @@ class DrillScene : public Scene {
     if (spec_ && spec_->table_plan) {
       const auto t0 = std::chrono::steady_clock::now();
       const TableOutcome o = make_table(*spec_->table_plan, ctx);
-      summary.set("ran_dem_table_sweep", !o.reused);
+      summary.set("ran_dem_table_sweep", !o.reused && !o.reinverted);
       summary.set("table_reused", o.reused);
+      summary.set("table_reinverted", o.reinverted);  // its scratches re-inverted at a new force axis or rule
       summary.set("table_runs_ran", o.runs_ran);
       summary.set("table_seconds", seconds_since(t0));
       if (const MpiSession* mpi = MpiSession::current()) mpi->barrier();  // process 0 has written the table
