@@ -18,8 +18,8 @@ TableKind tables_kind(const std::vector<const SurrogateTable*>& tables) {
 
 std::string synthetic_table_warning(const std::string& table_name) {
   return fmt::format("SYNTHETIC table ({}): the figures follow a stated cutter law, not the DEM; for a rock's "
-                     "answer use a DEM table (the default: tables/carthage_scratch.h5)",
-                     table_name.empty() ? "made in memory" : table_name);
+                     "answer use a DEM table (the default: {})",
+                     table_name.empty() ? "made in memory" : table_name, kDefaultDemTable);
 }
 
 }  // namespace drillsim::bit

@@ -266,7 +266,7 @@ std::vector<BitLayout> read_layouts(const Config& root) {
 }  // namespace
 
 std::filesystem::path default_bit_table() {
-  return std::filesystem::path(DRILLSIM_SOURCE_DIR) / "tables" / "carthage_scratch_fine.h5";
+  return std::filesystem::path(DRILLSIM_SOURCE_DIR) / bit::kDefaultDemTable;
 }
 
 std::unique_ptr<Scene> make_bit_scene(const Config& root) {

@@ -8,6 +8,7 @@
 #include "cutter_dem/cutting/cut_config.hpp"
 #include "cutter_dem/cutting/cut_output.hpp"
 #include "cutter_dem/cutting/cut_run.hpp"
+#include "cutter_dem/cutting/cut_sampling.hpp"
 #include "cutter_dem/genesis/genesis.hpp"
 
 namespace drillsim::app {
@@ -32,6 +33,7 @@ class CutScene : public Scene {
     s.threads = std::max(s.threads, ctx.threads);
     // The process as it stands before the specimen is built: the summary's memory above the start (decision 97).
     const dem::MemoryMark memory_at_start = dem::MemoryMark::now();
+    for (const std::string& w : dem::cutting::undersampled_profiles(s)) inform("warning: " + w, true);  // said up front
     bool reused = false;
     std::filesystem::path file;
     dem::Specimen sp = dem::cached_specimen(dem::cutting::specimen_recipe(s), &reused, &file);

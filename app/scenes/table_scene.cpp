@@ -48,6 +48,10 @@ class TableScene : public Scene {
     summary.set("reinverted", o.reinverted);
     summary.set("runs_ran", o.runs_ran);
     summary.set("cases_failed", o.cases_failed);
+    if (o.cases_failed > 0)  // the table stands, with holes its readers refuse or flag: said in `warnings` too
+      summary.warn(fmt::format("{} grid point(s) of the table failed: its readers refuse or flag a look-up that needs "
+                               "one; `drillsim info {}` lists them with the reason",
+                               o.cases_failed, plan_.sweep.output.string()));
     if (o.reused || o.reinverted) return;
     summary.set("runs_resumed", o.runs_resumed);
     summary.set("runs_ran_by_this_process", o.runs_ran_here);

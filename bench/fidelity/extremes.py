@@ -6,9 +6,10 @@ or the clear error it must give (its exit code and a message naming the key, cut
 
     /usr/bin/python3 bench/fidelity/extremes.py [--out runs/extremes] [--only NAME]
 
-Writes the block `extremes` of docs/fidelity.md and runs/extremes/extremes.json. The DEM's extremes (timestep
-above the critical one, very large force, V -> 0, BHP 100 MPa, escaping particles, ...) wait for the cut physics
-issue (#12), whose cut model is being changed; their fast checks are in the test suite (tests/dem/).
+Writes the block `extremes` of docs/fidelity.md and runs/extremes/extremes.json. The DEM's extremes run on a
+small cut (bench/fidelity/extremes_cut.yaml: seconds each); three of them are the engine's own checks, which no
+scene can reach (a timestep forced above the critical one, an undamped collision, a grain leaving the domain): the
+report runs those unit tests from build/tests/test_dem and says so.
 """
 import argparse
 import json
@@ -34,6 +35,21 @@ BIT_SYN = ["table=tables/synthetic_carthage.h5"] + BIT_BASE
 QS = "configs/scenes/quickstart.yaml"
 SHORT = ["time.duration=3s", "time.steady_after=1s", "bit.model.interval=none", "compare_without_vard=false"]
 FIELD = "configs/scenes/drill_field_2500m.yaml"
+DEM = "bench/fidelity/extremes_cut.yaml"
+TINY_TABLE = "tests/app/data/table_tiny.yaml"
+WEAK_BONDS = ["material.bond.{}_strength_{}={}".format(k, m, v) for k in ("tensile", "shear")
+              for m, v in (("mean", "1 kPa"), ("sd", "0 Pa"))]
+# A table with one point on its BHP axis (the synthetic law at 20 MPa only), made before the cases that read it.
+ONE_BHP_TABLE = ["run", "tables/synthetic_carthage.yaml", "--out", "{out}/one_bhp", "--quiet", "--no-plots",
+                 "--set", "axes.bhp=[20 MPa]", "--set", "output={out}/one_bhp/one_bhp.h5"]
+
+
+def finite(*xs):
+    return all(isinstance(x, (int, float)) and math.isfinite(x) for x in xs)
+
+
+def warned(s, text):
+    return any(text in w for w in s.get("warnings", []))
 
 
 def layout(cutters, diameter="8.5 in", name="x"):
@@ -50,13 +66,13 @@ CASES = [
          must="off bottom: ROP 0, MSE null, never NaN"),
     dict(name="bit: zero RPM", scene=BIT, sets=["operating.rpm=0 rpm"], expect="valid",
          check=lambda s: s.get("off_bottom") is True and s.get("rop_m_per_h") == 0, must="off bottom"),
-    dict(name="bit: WOB beyond the table's force range (clamp false)", scene=BIT, sets=["operating.wob=20 MN"],
+    dict(name="bit: WOB beyond the table's force range (clamp false)", scene=BIT, sets=["operating.wob=20 MN", "model.clamp=false"],
          expect=("error", 1, r"force"), must="exit 1 naming the cutter and the force axis"),
     dict(name="bit: WOB beyond the table's force range (clamp true)", scene=BIT,
          sets=["operating.wob=20 MN", "model.clamp=true"], expect="valid",
          check=lambda s: (s.get("table_clamped_queries_force_high") or 0) > 0 and len(s.get("warnings", [])) > 0,
          must="runs, the clamped look-ups counted and warned"),
-    dict(name="bit: BHP beyond the table (100 MPa)", scene=BIT, sets=["operating.bhp=100 MPa"],
+    dict(name="bit: BHP beyond the table (100 MPa, clamp false)", scene=BIT, sets=["operating.bhp=100 MPa", "model.clamp=false"],
          expect=("error", 1, r"(?i)bhp"), must="exit 1 naming the BHP axis"),
     dict(name="bit: below the DEM table's cut threshold (60 kN at 20 MPa)", scene=BIT, sets=BIT_DEM,
          expect="valid", check=lambda s: s.get("below_cut_threshold") is True,
@@ -78,7 +94,47 @@ CASES = [
                "operating.wob=500 kN", "model.settle=false"],
          expect="valid", check=lambda s: s.get("cutter_count") == 500 and (s.get("rop_m_per_h") or 0) > 0,
          must="runs"),
+    # ---- DEM (a small coarse cut, seconds each) ------------------------------------------------------
+    dict(name="DEM: timestep above the critical one (safety 1.2)", scene=DEM, sets=["numerics.timestep_safety=1.2"],
+         expect=("error", 2, r"numerics\.timestep_safety"), must="exit 2 naming the timestep's key, before any work"),
+    dict(name="DEM: timestep just below the critical one (safety 0.99)", scene=DEM,
+         sets=["numerics.timestep_safety=0.99"], expect="valid",
+         check=lambda s: finite(s.get("mean_cut_depth_m")) and abs(s.get("energy_residual_fraction", 1)) < 0.02,
+         must="valid; the energy account closes within 2 %"),
+    dict(name="DEM: timestep forced past the critical one; a diverging run (engine)", gtest="Timestep.*",
+         expect="valid", must="refused naming the timestep; a diverging run stops naming the step, time and cause"),
+    dict(name="DEM: an undamped elastic collision (engine)", gtest="ElasticCollision.*", expect="valid",
+         must="kinetic energy conserved (spin and spring included)"),
+    dict(name="DEM: a very large force (50 MN/m)", scene=DEM, sets=["loading.force=50 MN/m"],
+         expect=("error", 1, r"reached the bottom of the specimen.*specimen\.depth"),
+         must="exit 1: the cutter reached the specimen bottom, said so (never through the rock or the walls)"),
+    dict(name="DEM: V = 0 (indentation only)", scene=DEM, sets=["loading.speed=0 m/s"], expect="valid",
+         check=lambda s: s.get("cut_length_m") == 0 and finite(s.get("mean_cut_depth_m"), s.get("mean_vertical_force_N_per_m")),
+         must="valid: no travel, a finite indentation"),
+    dict(name="DEM: BHP 100 MPa", scene=DEM, sets=["loading.pressure=100 MPa"], expect="valid",
+         check=lambda s: finite(s.get("mean_cut_depth_m"), s.get("mean_horizontal_force_N_per_m"))
+         and abs(s.get("energy_residual_fraction", 1)) < 0.02, must="valid, finite; the energy account closes"),
+    dict(name="DEM: a force oscillating at 10 kHz (2.5 output samples per period)", scene=DEM,
+         sets=["loading.force={mean: 0.3 MN/m, amplitude: 0.3, frequency: 10 kHz}"], expect="valid",
+         check=lambda s: warned(s, "output samples") and finite(s.get("mean_cut_depth_m")),
+         must="valid, warned: the series cannot show the oscillation"),
+    dict(name="DEM: a specimen with all bonds broken (bond strengths 1 kPa)", scene=DEM, sets=WEAK_BONDS,
+         expect="valid", check=lambda s: warned(s, "no intact bond") and s.get("mse_Pa") is None,
+         must="valid, warned: a cohesionless bed, MSE null"),
+    dict(name="DEM: particles escaping the domain (engine)", gtest="ParticleRemoval.*", expect="valid",
+         must="counted, removed, listed (a cut's summary: particles_removed)"),
     # ---- table ------------------------------------------------------------------------------------
+    dict(name="table: one point on an axis (a synthetic table at BHP 20 MPa only), queried on it", scene=BIT,
+         pre=ONE_BHP_TABLE, sets=["table={out}/one_bhp/one_bhp.h5"], expect="valid",
+         check=lambda s: (s.get("rop_m_per_h") or 0) > 0 and (s.get("table_clamped_queries_bhp_high") or 0) == 0,
+         must="valid, no clamp"),
+    dict(name="table: off a one-point axis (BHP 30 MPa, clamp false)", scene=BIT, pre=ONE_BHP_TABLE,
+         sets=["table={out}/one_bhp/one_bhp.h5", "operating.bhp=30 MPa", "model.clamp=false"],
+         expect=("error", 1, r"(?i)bhp"), must="exit 1 naming the BHP axis"),
+    dict(name="table: a failed case inside a sweep (50 MN/m drives the cutter through)", scene=TINY_TABLE,
+         sets=["grid.force=[0.2 MN/m, 50 MN/m]", "grid.bhp=[0 MPa]", "output={out}/failed.h5"], expect="valid",
+         check=lambda s: s.get("cases_failed") == 1 and warned(s, "failed"),
+         must="the table records it and the sweep goes on; warned"),
     dict(name="table: query on the corner of the axes (WOB at the lowest force, BHP 0)", scene=BIT,
          sets=["operating.wob={} N".format(0.02e6 * 0.013 * 42), "operating.bhp=0 MPa"], expect="valid",
          check=lambda s: (s.get("rop_m_per_h") or 0) > 0, must="valid, on the grid's corner"),
@@ -111,17 +167,25 @@ CASES = [
          expect=("error", 1, r"(?i)cvode|solver|step"), must="exit 1 with the time and the reason"),
 ]
 for _c in CASES:
-    if _c["scene"] == BIT:
+    if _c.get("scene") == BIT:
         _c["sets"] = (BIT_BASE if any(x.startswith("table=") for x in _c.get("sets", [])) else BIT_SYN) + _c.get("sets", [])
 
 
 def run(case, out):
+    env = dict(os.environ, OMP_WAIT_POLICY="passive")
+    t0 = time.time()
+    if "gtest" in case:  # the engine's own check: its unit tests, which must pass
+        p = subprocess.run(["build/tests/test_dem", "--gtest_filter=" + case["gtest"], "--gtest_brief=1"], cwd=ROOT,
+                           capture_output=True, text=True, env=env, timeout=900)
+        passed = re.search(r"PASSED.*?(\d+) tests?", p.stdout)
+        return p.returncode, time.time() - t0, {"_gtest_passed": passed.group(1) if passed else None}, p.stdout, ""
+    if "pre" in case:  # a file the case reads, made first (e.g. a table)
+        subprocess.run(["build/drillsim"] + [a.replace("{out}", out) for a in case["pre"]], cwd=ROOT,
+                       capture_output=True, env=env, timeout=900, check=True)
     cmd = ["build/drillsim", "run", case["scene"], "--out", out, "--quiet", "--no-plots", "--threads", "1"]
     for s in case["sets"]:
-        cmd += ["--set", s]
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=dict(os.environ, OMP_WAIT_POLICY="passive"),
-                       timeout=900)
+        cmd += ["--set", s.replace("{out}", out)]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env, timeout=900)
     wall = time.time() - t0
     s = {}
     path = os.path.join(ROOT, out, "summary.json")
@@ -145,7 +209,10 @@ def main():
         if os.path.exists(os.path.join(ROOT, out, "summary.json")):
             os.remove(os.path.join(ROOT, out, "summary.json"))
         rc, wall, s, stderr, last = run(c, out)
-        if c["expect"] == "valid":
+        if "gtest" in c:
+            ok = rc == 0 and s.get("_gtest_passed") is not None
+            outcome = "unit tests `{}`: {}".format(c["gtest"], "{} passed".format(s["_gtest_passed"]) if ok else "FAILED")
+        elif c["expect"] == "valid":
             ok = rc == 0 and bool(c["check"](s))
             outcome = "exit {}; {}".format(rc, "; ".join(s.get("warnings", []))[:160] if rc == 0 else last[:160])
         else:
@@ -153,7 +220,7 @@ def main():
             ok = rc == code and re.search(pattern, stderr) is not None
             outcome = "exit {}: {}".format(rc, last[:200])
         rows.append({"name": c["name"], "must": c["must"], "ok": ok, "rc": rc, "wall": wall, "outcome": outcome,
-                     "sets": c["sets"]})
+                     "sets": c.get("sets", [])})
         print("{:<4} {:<60} {:.1f}s {}".format("ok" if ok else "FAIL", c["name"], wall, outcome), flush=True)
     os.makedirs(os.path.join(ROOT, args.out), exist_ok=True)
     with open(os.path.join(ROOT, args.out, "extremes.json"), "w") as f:

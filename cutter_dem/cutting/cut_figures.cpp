@@ -67,6 +67,7 @@ CutFigures compute_cut_figures(const CutSeries& s, double distance, double depth
   }
   f.cracks_tensile = static_cast<std::int64_t>(s.cracks_tensile.back());
   f.cracks_shear = static_cast<std::int64_t>(s.cracks_shear.back());
+  if (!s.bonds_left.empty()) f.bonds_at_start = static_cast<std::int64_t>(s.bonds_left.front());
   const double input = s.energy_input_J_per_m.back();
   f.energy_residual_fraction = input != 0 ? std::fabs(s.energy_residual_J_per_m.back()) / std::fabs(input) : 0.0;
   // A cut that removed no rock has no energy per volume: +inf (null in summary.json), never 0 or a
@@ -80,6 +81,12 @@ std::string cut_did_not_cut(const CutFigures& f) {
     return fmt::format("the cutter did not cut: mean depth {:.3g} m, final depth {:.3g} m (the cutter stayed on or "
                        "above the rock's surface); mse_Pa is undefined (null)",
                        f.mean_cut_depth_m, f.final_cut_depth_m);
+  if (f.bonds_at_start == 0)  // nothing left to break: every bond failed before the cut (a specimen too weak to stand)
+    return fmt::format("the cutter did not cut rock: the specimen had no intact bond when the cut began (every bond broke "
+                       "as it was released and loaded), so the mean depth {:.3g} m is a cutter's way through a "
+                       "cohesionless bed of grains, not a cut; check the material's bond strengths; mse_Pa is undefined "
+                       "(null)",
+                       f.mean_cut_depth_m);
   if (f.cracks_tensile + f.cracks_shear == 0)
     return fmt::format("the cutter did not cut: no bond broke (mean depth {:.3g} m is elastic indentation, no rock "
                        "was cut loose); mse_Pa is undefined (null)",

@@ -1,5 +1,6 @@
-#include <cmath>
 #include "cutter_dem/cutting/cut_output.hpp"
+
+#include <cmath>
 
 #include <fstream>
 
@@ -11,6 +12,7 @@
 #include "core/series_writer.hpp"
 #include "cutter_dem/benchmark/memory_use.hpp"
 #include "cutter_dem/cutting/cut_figures.hpp"
+#include "cutter_dem/cutting/cut_sampling.hpp"
 #include "cutter_dem/cutting/disk_clump.hpp"
 #include "cutter_dem/engine/crack_records.hpp"
 #include "cutter_dem/engine/vtk_writer.hpp"
@@ -127,6 +129,7 @@ void fill_cut_summary(Summary& sm, const CutSetup& s, const CutResult& r) {
       inform("warning: " + why, true);
     }
   }
+  for (const std::string& why : undersampled_profiles(s)) sm.warn(why);  // printed when the run started
   sm.set("control", std::string(s.control == CutControl::Depth ? "depth" : "force"));
   if (s.control == CutControl::Depth) {  // a scratch: the forces are the output
     sm.set("depth_of_cut_m", f.depth_of_cut_m);

@@ -70,6 +70,7 @@ struct CutFigures {
   double initial_penetration_rate_m_per_s = 0, initial_penetration_duration_s = 0;
   double settled_depth_m = 0;                   // C at t = 0
   std::int64_t cracks_tensile = 0, cracks_shear = 0;  // since the cutter was placed
+  std::int64_t bonds_at_start = -1;  // intact bonds when the cut began (-1: not recorded)
   double energy_horizontal_J_per_m = 0, energy_vertical_J_per_m = 0;
   double energy_residual_fraction = 0;          // |residual| / input
   double cut_length_m = 0, duration_s = 0;

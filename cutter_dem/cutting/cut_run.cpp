@@ -381,10 +381,11 @@ class CutRun {
     const Point tip = cutter_tip(w_, cutter_);
     if (tip.y < 2.0 * r_max_)
       throw SimulationError(fmt::format(
-          "the cutter reached the bottom of the specimen at t = {:.4g} s: its tip is {:.3g} m below the original "
+          "the cutter reached the bottom of the specimen at t = {:.4g} s{}: its tip is {:.3g} m below the original "
           "surface of a {:.3g} m deep specimen. The force ({:.3g} N/m) is too large for this rock, or the specimen too "
           "shallow (specimen.depth)",
-          t, depth_of(tip), D_, s_.force(std::max(0.0, t))));
+          t, t < 0 ? " (before the cut, as the force was ramped on: t < 0 is the settle phase)" : "", depth_of(tip), D_,
+          s_.force(std::max(0.0, t))));
     if (frame_.in_rock(tip.x) + reach_ > L_ - 2.0 * r_max_)
       throw SimulationError(fmt::format(
           "the cutter reached the end of the specimen at t = {:.4g} s after cutting {:.3g} m; shorten the run "

@@ -183,6 +183,9 @@ TEST(TableScene, FailedCaseIsRecordedAndTheSweepGoesOn) {
   EXPECT_FALSE(t.is_missing(0));
   EXPECT_NE(t.case_info(1).failure_reason.find("bottom"), std::string::npos) << t.case_info(1).failure_reason;
   EXPECT_EQ(summary_of(d).at("cases_failed").get<int>(), 1);
+  const auto warnings = summary_of(d).at("warnings");  // said in the summary too, not only printed
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].get<std::string>().find("1 grid point(s) of the table failed"), std::string::npos) << warnings;
 }
 
 // The shipped table is what its scene makes: its stored recipe hash is the hash the scene computes
