@@ -65,6 +65,7 @@ std::vector<DemCheckCutter> run_dem_check(const DemCheckSpec& spec, const drills
       r.force_N_per_m.push_back(f);
       r.speed_m_per_s.push_back(v);
       const CaseValues cv = depth_at(f, v);
+      r.depth_profile_m.push_back(cv.cut_depth_m);
       sf += f;
       sv += v;
       sd += cv.cut_depth_m;
@@ -85,7 +86,14 @@ std::vector<DemCheckCutter> run_dem_check(const DemCheckSpec& spec, const drills
   for (std::size_t c = 0; c < out.size(); ++c) {
     DemCheckCutter& r = out[c];
     dem::cutting::CutSetup s = spec.base;
-    s.force = TimeProfile::tabulated(r.time_s, r.force_N_per_m, fmt::format("drill run, cutter {}", r.number));
+    r.scratch = s.control == dem::cutting::CutControl::Depth;
+    if (r.scratch) {  // held to the table's depth along the profile: the forces are the DEM's answer
+      s.depth_profile = TimeProfile::tabulated(r.time_s, r.depth_profile_m,
+                                               fmt::format("table depth along the drill run, cutter {}", r.number));
+      s.depth_of_cut = s.depth_profile(0.0);
+    } else {
+      s.force = TimeProfile::tabulated(r.time_s, r.force_N_per_m, fmt::format("drill run, cutter {}", r.number));
+    }
     s.speed = TimeProfile::tabulated(r.time_s, r.speed_m_per_s, fmt::format("drill run, cutter {}", r.number));
     s.bhp = TimeProfile::constant(bhp);
     s.stop.duration = r.time_s.back();
@@ -100,8 +108,13 @@ std::vector<DemCheckCutter> run_dem_check(const DemCheckSpec& spec, const drills
       r.depth_dem_m = res.figures.mean_cut_depth_m;
       r.depth_dem_stderr_m = res.figures.mean_cut_depth_stderr_m;
       r.horizontal_force_dem_N_per_m = res.figures.mean_horizontal_force_N_per_m;
+      r.horizontal_force_dem_stderr_N_per_m = res.figures.mean_horizontal_force_stderr_N_per_m;
+      r.thrust_dem_N_per_m = res.figures.mean_thrust_N_per_m;
+      r.thrust_dem_stderr_N_per_m = res.figures.mean_thrust_stderr_N_per_m;
       r.applied_force_N_per_m = res.series.applied_force_N_per_m;
       r.dem_time_s = res.series.time_s;
+      if (r.scratch)
+        for (double y : res.series.tip_y_m) r.dem_held_depth_m.push_back(res.surface_y_m - y);
     } catch (const std::exception& e) {
       errors[c] = fmt::format("cutter {}: {}", r.number, e.what());
     }
@@ -130,6 +143,13 @@ void write_dem_check(const fs::path& file, const std::vector<DemCheckCutter>& cu
     w.attribute(g, "depth_quasi_static_m", r.depth_quasi_static_m);
     w.attribute(g, "depth_dem_m", r.depth_dem_m);
     w.attribute(g, "depth_dem_stderr_m", r.depth_dem_stderr_m);
+    w.attribute(g, "horizontal_force_quasi_static_N_per_m", r.horizontal_force_quasi_static_N_per_m);
+    w.attribute(g, "horizontal_force_dem_N_per_m", r.horizontal_force_dem_N_per_m);
+    if (r.scratch) {
+      w.write(g + "/profile_depth_m", r.depth_profile_m);
+      w.write(g + "/dem_held_depth_m", r.dem_held_depth_m);
+      w.attribute(g, "thrust_dem_N_per_m", r.thrust_dem_N_per_m);
+    }
   }
   w.write_int("/cutters", numbers);
   w.commit();
@@ -147,6 +167,18 @@ void summarise_dem_check(Summary& s, const std::vector<DemCheckCutter>& cutters)
     s.set(p + "depth_dem_stderr_m", r.depth_dem_stderr_m);
     s.set(p + "dem_minus_quasi_static_fraction",
           r.depth_quasi_static_m > 0 ? (r.depth_dem_m - r.depth_quasi_static_m) / r.depth_quasi_static_m : std::nan(""));
+    s.set(p + "horizontal_force_quasi_static_N_per_m", r.horizontal_force_quasi_static_N_per_m);
+    s.set(p + "horizontal_force_dem_N_per_m", r.horizontal_force_dem_N_per_m);
+    s.set(p + "horizontal_force_dem_stderr_N_per_m", r.horizontal_force_dem_stderr_N_per_m);
+    const auto rel = [](double a, double b) { return b > 0 ? (a - b) / b : std::nan(""); };
+    s.set(p + "horizontal_force_dem_minus_quasi_static_fraction",
+          rel(r.horizontal_force_dem_N_per_m, r.horizontal_force_quasi_static_N_per_m));
+    s.set(p + "control", std::string(r.scratch ? "depth" : "force"));
+    if (r.scratch) {  // held to the table's depth: the DEM's thrust against the force the string applied
+      s.set(p + "thrust_dem_N_per_m", r.thrust_dem_N_per_m);
+      s.set(p + "thrust_dem_stderr_N_per_m", r.thrust_dem_stderr_N_per_m);
+      s.set(p + "thrust_dem_minus_applied_fraction", rel(r.thrust_dem_N_per_m, r.mean_force_N_per_m));
+    }
     s.set(p + "wall_seconds", r.wall_seconds);
   }
 }

@@ -7,6 +7,12 @@
 //   quasi   ⟨C̄(f_i(t), V_i(t), P)⟩     the table followed along the profile (no dynamics)
 //   dem     the DEM's steady mean cut depth under the profile (dynamic)
 //
+// With a scratch as the base cut (`cut.loading.control: depth`, as a scratch table's cuts are) the
+// DEM is held to the depth the table gives along the profile, d_i(t) = C̄(f_i(t), V_i(t), P), and
+// what is compared is force: the DEM's mean thrust against the mean force the string pushed the
+// cutter with (f̄_i), and its mean F_h against the table's along the profile — the table (quasi-
+// static) against the DEM (dynamic) for per-cutter forces (../shared/design/fidelity.md, "coupling").
+//
 //   dem_check:
 //     cutters: [5, 20]                # cutter numbers, from 1
 //     cut: ../scenes/cut_carthage.yaml   # the base cut (material, cutter, fidelity); its loading is replaced
@@ -37,6 +43,11 @@ struct DemCheckCutter {
   double depth_static_m = 0, depth_quasi_static_m = 0;       // from the table
   double depth_dem_m = 0, depth_dem_stderr_m = 0;            // DEM steady mean
   double horizontal_force_dem_N_per_m = 0, horizontal_force_quasi_static_N_per_m = 0;
+  double horizontal_force_dem_stderr_N_per_m = 0;
+  bool scratch = false;                                      // held to the table's depth (see above)
+  std::vector<double> depth_profile_m;                       // scratch: the depth sent to the DEM
+  std::vector<double> dem_held_depth_m;                      // scratch: the tip's depth below the mean surface
+  double thrust_dem_N_per_m = 0, thrust_dem_stderr_N_per_m = 0;  // scratch: the DEM's mean thrust
   double wall_seconds = 0;
 };
 

@@ -116,7 +116,19 @@ void print_drill_report(const DrillReport& r) {
     out += "plausibility (with VARD where it runs; the bit model at the nominal point for depths):\n";
     for (const auto& n : r.notes) out += "  " + n + "\n";
   }
+  const auto pct = [](double a, double b) { return b > 0 ? 100 * (a / b - 1) : 0.0; };
   for (const auto& d : r.dem) {
+    if (d.scratch) {  // held to the table's depth: the forces are what is compared
+      out += fmt::format("  DEM check, cutter {} (scratch at the table's depth, {:.3f} mm mean, {:.2f} m/s): thrust DEM "
+                         "{:.1f} ± {:.1f} kN/m vs applied {:.1f} kN/m ({:+.1f}%); F_h DEM {:.1f} ± {:.1f} vs table "
+                         "{:.1f} kN/m ({:+.1f}%)\n",
+                         d.number, d.depth_quasi_static_m * 1e3, d.mean_speed_m_per_s, d.thrust_dem_N_per_m / 1e3,
+                         d.thrust_dem_stderr_N_per_m / 1e3, d.mean_force_N_per_m / 1e3,
+                         pct(d.thrust_dem_N_per_m, d.mean_force_N_per_m), d.horizontal_force_dem_N_per_m / 1e3,
+                         d.horizontal_force_dem_stderr_N_per_m / 1e3, d.horizontal_force_quasi_static_N_per_m / 1e3,
+                         pct(d.horizontal_force_dem_N_per_m, d.horizontal_force_quasi_static_N_per_m));
+      continue;
+    }
     out += fmt::format("  DEM check, cutter {}: mean depth DEM {:.3f} ± {:.3f} mm, table quasi-static {:.3f} mm "
                        "(static {:.3f} mm): {:+.1f}%\n",
                        d.number, d.depth_dem_m * 1e3, d.depth_dem_stderr_m * 1e3, d.depth_quasi_static_m * 1e3,

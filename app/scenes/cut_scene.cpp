@@ -22,7 +22,8 @@ class CutScene : public Scene {
     return fmt::format("{} of {} (R_min {:.3g} mm, {:.0f} x {:.0f} mm): {}, speed {}, pressure {}, {}",
                        scratch ? "scratch" : "cut", s_.material.name, s_.material.radius_min * 1e3,
                        s_.specimen.length * 1e3, s_.specimen.depth * 1e3,
-                       scratch ? fmt::format("depth of cut {:g} mm", 1e3 * s_.depth_of_cut)
+                       scratch ? (s_.depth_varies() ? "depth of cut " + s_.depth_profile.describe() + " m"
+                                                    : fmt::format("depth of cut {:g} mm", 1e3 * s_.depth_of_cut))
                                : "force " + s_.force.describe(),
                        s_.speed.describe(), s_.bhp.describe(),
                        s_.stop.duration > 0 ? fmt::format("{:g} s", s_.stop.duration)

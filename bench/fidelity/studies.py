@@ -10,9 +10,10 @@ deep cut (3 mm) and, for the grain size and seeds, the shallow one (1.5 mm). `re
 rows' mean the reference (seeds: no seed is finer than another).
 
 Reference cases: the 8.5 in bit (configs/scenes/bit_8in_carthage.yaml) as shipped, on the quickstart's table
-(tables/carthage_scratch_fine.h5), and the quickstart (configs/scenes/quickstart.yaml),
+(tables/carthage_scratch_fine.h5), the quickstart (configs/scenes/quickstart.yaml),
 which drills with the VARD tool and again without it (compare_without_vard), so every quickstart row
-carries both."""
+carries both, and the laboratory granite bit scene (configs/scenes/lab_bits_granite.yaml) at one of its points
+where the bit cuts (the 11-cutter 13 mm bit at 5,500 lbf and 120 rpm, BHP 0)."""
 
 BIT = "configs/scenes/bit_8in_carthage.yaml"
 QS = "configs/scenes/quickstart.yaml"
@@ -39,6 +40,10 @@ QS_TABLE_SOURCES = [
      qs_on("carthage_scratch_fine_flushed.h5", "table_carthage_scratch_fine_flushed.yaml"), None),
 ]
 BIT_FIGS = ["rop_m_per_h", "tob_N_m", "mse_teale_Pa", "settled_rop_m_per_h"]
+LAB = "configs/scenes/lab_bits_granite.yaml"
+LAB_FIXED = ["layouts=[../bits/lab_3.75in_11c_4b_13mm_br25.yaml]", "operating.wob=5500 lbf", "operating.rpm=120 rpm",
+             "model.interval=none"]
+LAB_FIGS = ["rop_m_per_h", "tob_N_m", "mse_teale_Pa"]
 QS_FIGS = ["mean_rop_m_per_h", "tob_mean_N_m", "mse_Pa", "wob_amplitude_N", "without_vard_mean_rop_m_per_h",
            "vard_rop_gain"]
 
@@ -101,6 +106,25 @@ STUDIES = [
                 "is in the last two columns before the figures. On the fine scratch table the settled ROP converges "
                 "from K = 150 on; on the earlier 4-point table (carthage_coarse.h5) it moved by up to 25 % from K to "
                 "K without converging (the settled share's least-squares problem had several near-equal optima).",
+    },
+    {
+        "name": "lab_rings", "group": "bit", "quick": True,
+        "title": "3.75 in laboratory bit in Sierra White granite: rings K (5,500 lbf, 120 rpm, BHP 0)",
+        "scene": LAB, "fixed": LAB_FIXED, "knob": "model.rings",
+        "values": [10, 25, 50, 150, 600, 2400],
+        "figures": LAB_FIGS, "cost_keys": ["loaded_microseconds_per_point"],
+        "note": "The laboratory reference case: the 11-cutter 13 mm bit at the scene's heaviest WOB, where its cutters "
+                "carry 171 kN/m and cut (at lighter WOB the granite table's cut threshold leaves nothing to converge). "
+                "Its figures are of the coarse local-damping granite tables (docs/materials.md), not validated.",
+    },
+    {
+        "name": "lab_interpolation", "group": "table", "quick": True,
+        "title": "3.75 in laboratory bit in Sierra White granite: table interpolation (5,500 lbf, 120 rpm, BHP 0)",
+        "scene": LAB, "fixed": LAB_FIXED, "knob": "model.interpolation",
+        "values": ["multilinear", "monotone_cubic"],
+        "figures": LAB_FIGS, "reference_row": 0,
+        "note": "Two schemes, no 'finest': the monotone-cubic value against the multilinear one (the default). The "
+                "granite tables have 4 force points, so the scheme matters more here than on the quickstart's 9.",
     },
     {
         "name": "bit_interpolation", "group": "table", "quick": True,

@@ -156,7 +156,10 @@ CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
     s.control = CutControl::Depth;
     if (ld.has("force")) ld.fail("force", "both force and depth control set: a scratch (control: depth) holds the "
                                           "cutter at loading.depth; remove loading.force");
-    s.depth_of_cut = ld.quantity("depth", Quantity::Length, std::nullopt, Bounds::positive());
+    // A number holds the depth; a profile (sines or a CSV, as loading.force takes) makes the tip follow it.
+    s.depth_profile = read_time_profile(ld, "depth", Quantity::Length, std::nullopt, Bounds::positive());
+    s.depth_of_cut = s.depth_profile(0.0);
+    if (s.depth_profile.kind() == TimeProfile::Kind::Constant) s.depth_profile = TimeProfile::constant(0.0);
     s.force = TimeProfile::constant(1.0);  // unused by a scratch (the profile checks need one)
   }
   s.speed = read_time_profile(ld, "speed", Quantity::Speed, std::nullopt, Bounds::non_negative());

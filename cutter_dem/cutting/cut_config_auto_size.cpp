@@ -6,7 +6,8 @@
 namespace drillsim::dem::cutting {
 
 double expected_cut_depth(const CutSetup& s, double force_N_per_m) {
-  if (s.control == CutControl::Depth) return s.depth_of_cut;
+  if (s.control == CutControl::Depth)  // the deepest the tip goes
+    return s.depth_varies() ? std::max(s.depth_of_cut, s.depth_profile.upper_bound()) : s.depth_of_cut;
   return force_N_per_m / (kAutoSizeDragRatio * s.material.tensile_strength_mean);
 }
 

@@ -227,6 +227,7 @@ class CutRun {
       if (s_.stop.duration > 0 && t_ >= s_.stop.duration - 1e-12) { stop_ = "duration"; break; }
       if (s_.stop.cut_length > 0 && distance_ >= s_.stop.cut_length) { stop_ = "cut_length"; break; }
       const double v = s_.speed(t_);
+      if (s_.depth_varies()) follow_depth_profile(t_ + w_.timestep());
       step_once(s_.force(t_), s_.bhp(t_), v, CutterPhase::cutting);
       book_step(v);
       if (t_ >= next_sample_ - 1e-12) {
@@ -243,6 +244,14 @@ class CutRun {
       }
     }
     if (res_.series.time_s.back() < t_ - 1e-12) sample(t_);
+  }
+
+  /// A scratch of varying depth: the held cutter's vertical speed set so that its tip is at d(t_next)
+  /// below the mean surface after this step (the gap closed each step, so no drift accumulates).
+  void follow_depth_profile(double t_next) {
+    RigidBody& body = w_.bodies()[cutter_.body];
+    const double target_y = surface_ - s_.depth_profile(t_next);
+    body.vy = (target_y - cutter_tip(w_, cutter_).y) / w_.timestep();
   }
 
   // ---- the step: apply the cutter's load, step the world, check the cutter -------------------------
@@ -451,7 +460,7 @@ class CutRun {
       res_.stop_tolerance_met = why == "stderr_tolerance";
     }
     if (!S.time_s.empty()) {
-      res_.figures = compute_cut_figures(S, distance_, scratch_ ? s_.depth_of_cut : 0.0);
+      res_.figures = compute_cut_figures(S, distance_, scratch_ ? s_.nominal_depth_of_cut() : 0.0);
       res_.energy_total_input_J_per_m = S.energy_input_J_per_m.back();
       res_.energy_total_residual_J_per_m = S.energy_residual_J_per_m.back();
     }

@@ -1,5 +1,6 @@
 #include "cutter_dem/cutting/cut_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -41,14 +42,18 @@ std::vector<CutSetup::Problem> CutSetup::problems() const {
   if (specimen.isotropic_stress < 0) fail("specimen.isotropic_stress", "specimen.isotropic_stress must be >= 0");
   if (control == CutControl::Depth) {
     if (!(depth_of_cut > 0)) fail("loading.depth", "loading.depth: the depth of cut must be > 0");
-    if (depth_of_cut > specimen.depth - 4 * r_max)
+    if (depth_varies() && !(depth_profile.lower_bound() > 0))
+      fail("loading.depth", fmt::format("loading.depth: the depth profile {} must stay > 0 (its lower bound is {:g} m)",
+                                        depth_profile.describe(), depth_profile.lower_bound()));
+    const double deepest = depth_varies() ? std::max(depth_of_cut, depth_profile.upper_bound()) : depth_of_cut;
+    if (deepest > specimen.depth - 4 * r_max)
       fail("loading.depth",
            fmt::format("loading.depth: a depth of cut of {:g} m leaves less than 4 grains of the {:g} m deep specimen "
-                       "below the cutter", depth_of_cut, specimen.depth));
-    if (depth_of_cut > outline_height(cutter))
+                       "below the cutter", deepest, specimen.depth));
+    if (deepest > outline_height(cutter))
       fail("loading.depth",
            fmt::format("loading.depth: a depth of cut of {:g} m buries the cutter's face ({:g} m high with its blade)",
-                       depth_of_cut, outline_height(cutter)));
+                       deepest, outline_height(cutter)));
   }
   if (specimen.release_steps < 0) fail("specimen.release_steps", "specimen.release_steps must be >= 0");
   if (!(start_offset >= 2 * r_max) || start_offset + cutter_front_reach(cutter) + 4 * r_max >= specimen.length)
@@ -180,6 +185,7 @@ std::string cut_recipe(const CutSetup& s) {
                                                            : "",
                    s.frame == CutFrameKind::MovingRock ? " frame moving_rock" : "");
   if (s.control == CutControl::Depth) t += fmt::format("control depth {:.17g}\n", s.depth_of_cut);  // only when set
+  if (s.depth_varies()) t += fmt::format("depth profile {}\n", s.depth_profile.describe());
   // α as the world applies it (0 with dashpots); the damping kind and skin only when not the default.
   t += fmt::format("numerics alpha {:.17g} safety {:.17g} wallE {:.17g} p {:.17g} {:.17g} {:.17g} every {} out {:.17g}{}\n",
                    s.numerics.effective_local_damping(), s.numerics.timestep_safety, s.wall_modulus,

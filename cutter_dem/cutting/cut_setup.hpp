@@ -66,7 +66,14 @@ struct CutSetup {
   // surface, starting in a pocket cut to that depth; the forces are the output: ε = F_h/(w d),
   // ζ = F_v/F_h). docs/cutting.md, "Scratch".
   CutControl control = CutControl::Force;
-  double depth_of_cut = 0.0;       // m, control depth
+  double depth_of_cut = 0.0;       // m, control depth (at the start; the nominal depth of ε = F_h/(w d))
+  // A scratch whose depth varies in time (loading.depth given as a profile; the drill scene's DEM
+  // check of a scratch table): the tip follows d(t) below the mean surface, depth_of_cut is d(0)
+  // and ε uses the profile's time mean. Constant (kind Constant): the tip is held at depth_of_cut.
+  TimeProfile depth_profile = TimeProfile::constant(0.0);
+  bool depth_varies() const { return control == CutControl::Depth && depth_profile.kind() != TimeProfile::Kind::Constant; }
+  /// The depth ε is quoted at: depth_of_cut, or the varying profile's time mean.
+  double nominal_depth_of_cut() const { return depth_varies() ? depth_profile.mean() : depth_of_cut; }
   // Fidelity and numerics.
   DemNumerics numerics;            // dissipation (local α 0.7 by default), Δt safety, skin (engine/dem_numerics.hpp)
   double wall_modulus = 83e9;      // specimen walls' contact modulus, Pa (k_n = modulus · t)

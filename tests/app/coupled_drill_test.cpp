@@ -87,6 +87,42 @@ TEST(CoupledDrill, NamedCutterDemRunReceivesItsProfile) {
   EXPECT_TRUE(s.contains("dem_check_cutter12_dem_minus_quasi_static_fraction"));
 }
 
+TEST(CoupledDrill, NamedCutterScratchIsHeldToTheTablesDepthAlongItsProfile) {
+  // The DEM check on a scratch table (drill_dem_check_scratch.yaml, shortened and on coarser grains): the
+  // cutter's DEM scratch follows the depth the table gives along the drill run, and the summary compares
+  // forces — the DEM's thrust against the force the string applied, its F_h against the table's.
+  const fs::path d = scratch("dem_check_scratch");
+  const auto r = run_drillsim("run " + kConfigs + "drill_dem_check_scratch.yaml --quiet --no-plots --out " + d.string() +
+                              " --set time.duration=4s --set time.steady_after=2s --set dem_check.window=0.008s"
+                              " --set dem_check.cut.stop.duration=0.008s --set dem_check.cutters=[42]"
+                              " --set dem_check.cut.specimen.radius_min=1mm --set dem_check.cut.specimen.length=60mm");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = summary_of(d);
+  EXPECT_EQ(s.at("dem_check_cutter42_control").get<std::string>(), "depth");
+  const drillsim::h5::Reader h(d / "dem_check.h5");
+  const auto pt = h.read("/cutter_42/profile_time_s");
+  const auto pd = h.read("/cutter_42/profile_depth_m");
+  const auto dt = h.read("/cutter_42/dem_time_s");
+  const auto dd = h.read("/cutter_42/dem_held_depth_m");
+  ASSERT_GT(dt.size(), 10u);
+  ASSERT_EQ(dd.size(), dt.size());
+  // The tip is where the table's depth puts it (sampled between steps: within 1 % of the mean depth).
+  double worst = 0, mean = 0;
+  for (double x : pd) mean += x / static_cast<double>(pd.size());
+  ASSERT_GT(mean, 0.0);
+  for (std::size_t k = 0; k < dt.size(); ++k) worst = std::max(worst, std::abs(dd[k] - interp(pt, pd, dt[k])));
+  EXPECT_LT(worst, 0.01 * mean) << "largest gap " << worst << " m, mean depth " << mean << " m";
+  // Forces compared, each against its reference: thrust vs the applied force, F_h vs the table's.
+  const double applied = s.at("dem_check_cutter42_mean_force_N_per_m").get<double>();
+  const double thrust = s.at("dem_check_cutter42_thrust_dem_N_per_m").get<double>();
+  EXPECT_GT(applied, 0.0);
+  EXPECT_NEAR(s.at("dem_check_cutter42_thrust_dem_minus_applied_fraction").get<double>(), thrust / applied - 1.0, 1e-9);
+  const double fh_q = s.at("dem_check_cutter42_horizontal_force_quasi_static_N_per_m").get<double>();
+  EXPECT_GT(fh_q, 0.0);
+  EXPECT_NEAR(s.at("dem_check_cutter42_horizontal_force_dem_minus_quasi_static_fraction").get<double>(),
+              s.at("dem_check_cutter42_horizontal_force_dem_N_per_m").get<double>() / fh_q - 1.0, 1e-9);
+}
+
 TEST(CoupledDrill, MissingTableIsBadInputBeforeAnyWork) {
   // A scene that does not name the table scene does not allow building its table.
   const fs::path d = scratch("missing");

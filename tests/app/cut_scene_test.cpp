@@ -112,6 +112,13 @@ TEST(CutScene, ScratchControlIsCheckedNamingTheKey) {
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find("depth"), std::string::npos) << bad << ": " << r.output;
   }
+  // The depth may be a profile, as the force is (the tip follows it): read, described, and checked.
+  const auto varying = scratch("{mean: 3 mm, amplitude: 0.5, frequency: 100 Hz}");
+  EXPECT_EQ(varying.exit_code, 0) << varying.output;
+  EXPECT_NE(varying.output.find("sin"), std::string::npos) << varying.output;  // the profile in the description
+  const auto above = scratch("{mean: 3 mm, amplitude: 1.5, frequency: 100 Hz}");  // goes above the surface
+  EXPECT_EQ(above.exit_code, 2) << above.output;
+  EXPECT_NE(above.output.find("loading.depth"), std::string::npos) << above.output;
 }
 
 TEST(CutScene, ShippedCutScenesValidate) {
