@@ -14,7 +14,7 @@ namespace drillsim::dem::cutting {
 /// bound, below which it aliases to a slower one; 8 draws it recognisably).
 inline constexpr double kMinSamplesPerPeriod = 8.0;
 
-/// One warning per sine profile (force, speed, pressure) whose shortest period spans fewer than
+/// One warning per sine profile (force, speed, pressure, a scratch's depth) whose shortest period spans fewer than
 /// kMinSamplesPerPeriod output intervals, naming the key and the interval that would resolve it.
 std::vector<std::string> undersampled_profiles(const CutSetup& s);
 

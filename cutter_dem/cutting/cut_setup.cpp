@@ -69,7 +69,7 @@ std::vector<CutSetup::Problem> CutSetup::problems() const {
     fail("loading.pressure", fmt::format("pressure: the pressure must never be negative (profile {})", bhp.describe()));
   const double dt = estimated_timestep(*this);
   for (const auto& [key, p] : {std::pair<const char*, const TimeProfile*>{"loading.force", &force},
-                               {"loading.speed", &speed}, {"loading.pressure", &bhp}}) {
+                               {"loading.speed", &speed}, {"loading.pressure", &bhp}, {"loading.depth", &depth_profile}}) {
     const double period = p->shortest_period();
     if (period < 20.0 * dt)
       fail(key, fmt::format("the profile {} has a period of {:.3g} s, only {:.1f} timesteps of about {:.3g} s: the DEM "
