@@ -114,7 +114,8 @@ CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
         sp.fail(key, fmt::format("specimen.size: auto sets the specimen's length and depth from the expected depth of "
                                  "cut; remove specimen.{} (or remove size: auto and give both)", key));
     // The specimen must be deeper than the cut, and longer than a few cuts.
-    auto_size_rule.depth_multiple = sp.number("depth_multiple", auto_size_rule.depth_multiple, Bounds::closed(1.5, 100));
+    if (sp.has("depth_multiple"))  // else the control's default (cut_config_auto_size.hpp)
+      auto_size_rule.depth_multiple = sp.number("depth_multiple", 3.0, Bounds::closed(1.5, 100));
     auto_size_rule.length_multiple =
         sp.number("length_multiple", auto_size_rule.length_multiple, Bounds::closed(2, 1000));
     auto_size_rule.min_depth = sp.quantity("min_depth", Quantity::Length, 0.0, Bounds::non_negative());

@@ -18,7 +18,7 @@ SpecimenBox auto_specimen_box(const CutSetup& s, const AutoSpecimenSize& a, doub
   const double travel = s.stop.cut_length > 0 ? s.stop.cut_length : speed_m_per_s * s.stop.duration;
   const auto mm_up = [](double x) { return std::ceil(x * 1e3 - 1e-9) * 1e-3; };
   SpecimenBox b = s.specimen;
-  b.depth = mm_up(std::max(a.depth_multiple * d, a.min_depth > 0 ? a.min_depth : 10 * r_max));
+  b.depth = mm_up(std::max(auto_depth_multiple(s, a) * d, a.min_depth > 0 ? a.min_depth : 10 * r_max));
   b.length = mm_up(std::max({a.length_multiple * d, a.min_length > 0 ? a.min_length : 40 * r_max,
                              s.start_offset + cutter_front_reach(s.cutter) + travel + 6 * r_max}));
   return b;

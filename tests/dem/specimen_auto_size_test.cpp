@@ -55,6 +55,18 @@ TEST(SpecimenAutoSize, AForceCutIsSizedFromForceOverDragRatioTimesBondStrength) 
   EXPECT_NO_THROW(s.validate());
 }
 
+TEST(SpecimenAutoSize, AScratchIsSevenDepthsDeepByDefaultAForceCutThree) {
+  // A scratch's d_e is its depth exactly, and at 30 MPa 5 d lost the thrust while 6.7 d agreed with 20 d
+  // (docs/fidelity.md, "Specimen depth"): 7 d = 21 mm for a 3 mm scratch, above the 8.3 mm minimum of 0.5 mm
+  // grains. A force cut keeps 3 d_e (its d_e errs deep; the test above).
+  const auto s = read(cut_text("{size: auto, radius_min: 0.5 mm}", "{control: depth, depth: 3 mm, speed: 2 m/s}",
+                               "{duration: 0 s, cut_length: 40 mm}"));
+  EXPECT_NEAR(s.specimen.depth, 0.021, 1e-12);
+  EXPECT_EQ(cutting::kAutoDepthMultipleScratch, 7.0);
+  EXPECT_EQ(cutting::kAutoDepthMultipleForce, 3.0);
+  EXPECT_NO_THROW(s.validate());
+}
+
 TEST(SpecimenAutoSize, StatedMultiplesAndTheTravelOfTheCutSetTheSize) {
   // A scratch at 3 mm, depth 4 d = 12 mm (above the 10 R_max = 8.3 mm minimum of 0.5 mm grains);
   // the 150 mm of travel need more than 5 d: start offset + the cutter's reach + travel + 6 R_max.
