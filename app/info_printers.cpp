@@ -78,7 +78,15 @@ void print_surrogate_table(const h5::Reader& reader) {
   const std::string_view here = dem::cut_code_version();
   std::printf("  DEM code version %s (this build: %s%s)\n",
               t.code_version.empty() ? "not recorded (made before versions were recorded)" : t.code_version.c_str(),
-              std::string(here).c_str(), t.code_version == here ? ", the same" : ", differs");
+              std::string(here).c_str(),
+              t.code_version == here              ? ", the same"
+              : t.made_or_reproduced_by(here)     ? ", which re-ran some of its cases with the same bits"
+                                                  : ", differs");
+  if (!t.reproduced_by.empty()) {
+    std::string list;
+    for (const std::string& v : t.reproduced_by) list += (list.empty() ? "" : ", ") + v;
+    std::printf("  reproduced by DEM code versions %s (bench/tables/check_reproduction.py)\n", list.c_str());
+  }
   std::printf("axes (fields are [%s]):\n", [&] {
     std::string s;
     for (const auto& a : t.axes()) s += (s.empty() ? "" : " x ") + std::to_string(a.size());

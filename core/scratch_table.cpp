@@ -88,6 +88,7 @@ SurrogateTable reinverted_at(const SurrogateTable& table, const std::vector<doub
   axes.front().values = forces;
   SurrogateTable t(axes);
   t.code_version = table.code_version;  // the scratches' DEM code; the rest says who re-inverted them
+  t.reproduced_by = table.reproduced_by;
   t.scratch_source = table.scratch_source;
   const ScratchSource& src = *t.scratch_source;
   const std::size_t columns = table.case_count() / table.axes().front().size();

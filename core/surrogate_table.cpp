@@ -1,5 +1,6 @@
 #include "core/surrogate_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -276,6 +277,11 @@ void SurrogateTable::write(const fs::path& file) const {
   w.attribute("/", "git_revision", git_revision.empty() ? drillsim::git_revision() : git_revision);
   w.attribute("/", "created_at", created_at.empty() ? utc_timestamp() : created_at);
   if (!code_version.empty()) w.attribute("/", "code_version", code_version);
+  if (!reproduced_by.empty()) {
+    std::string list;
+    for (const std::string& v : reproduced_by) list += (list.empty() ? "" : ", ") + v;
+    w.attribute("/", "reproduced_by_code_versions", list);
+  }
   w.attribute("/", "cases_failed", static_cast<std::int64_t>(cases_failed()));
   w.attribute("/", "cases_missing", static_cast<std::int64_t>(cases_missing()));
   w.commit();
@@ -451,7 +457,24 @@ SurrogateTable SurrogateTable::read_checked(const fs::path& file) {
   t.git_revision = attr("git_revision");
   t.created_at = attr("created_at");
   t.code_version = attr("code_version");
+  {  // "v1, v2, ...": the versions that re-ran cases of it with the same bits
+    std::string list = attr("reproduced_by_code_versions"), item;
+    for (char ch : list + ",") {
+      if (ch == ',') {
+        if (!item.empty()) t.reproduced_by.push_back(item);
+        item.clear();
+      } else if (ch != ' ') {
+        item += ch;
+      }
+    }
+  }
   return t;
+}
+
+bool SurrogateTable::made_or_reproduced_by(std::string_view v) const {
+  if (v.empty()) return false;
+  if (code_version == v) return true;
+  return std::find(reproduced_by.begin(), reproduced_by.end(), v) != reproduced_by.end();
 }
 
 }  // namespace drillsim

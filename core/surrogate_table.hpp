@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace drillsim {
@@ -140,6 +141,11 @@ class SurrogateTable {
   std::string drillsim_version;  // of the program that made the table (set on write when empty)
   std::string git_revision;      // idem
   std::string code_version;      // of the code that made the cases (the DEM's cut_code_version; "" if unknown)
+  // Later DEM code versions that re-ran some of its cases and got the same bits (bench/tables/
+  // check_reproduction.py; decision 113): a reuse under one of them need not say the code differs.
+  std::vector<std::string> reproduced_by;
+  /// True when `v` made the cases or reproduced them (code_version or one of reproduced_by).
+  bool made_or_reproduced_by(std::string_view v) const;
   std::string created_at;        // UTC time of making (set on write when empty)
   std::string source_name;       // file it was read from, for messages ("" when made in memory)
   std::optional<ScratchSource> scratch_source;  // what a table made from scratches was inverted from

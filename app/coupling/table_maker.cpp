@@ -52,7 +52,7 @@ TableOutcome reuse(const TablePlan& plan) {
   const SurrogateTable existing = SurrogateTable::read(s.output);
   // A table is a product of its inputs and is reused by them; the code that made it is said
   // (decision 20): a cache is keyed by the code, a shipped table is not remade by every edit.
-  if (existing.code_version != dem::cut_code_version())
+  if (!existing.made_or_reproduced_by(dem::cut_code_version()))
     inform(fmt::format("table: {} was made by DEM code {} (this build: {}); remake it (delete it, run again) "
                        "where the code change affects cuts",
                        s.output.string(), existing.code_version.empty() ? "of unrecorded version" : existing.code_version,

@@ -239,7 +239,9 @@ def budget(results, args, ctx):
         rc, wall, rss, s, err = run_case(args.binary, QS, [], out)
         results["budget_run"] = {"rc": rc, "wall": wall, "rss_mib": rss, "summary": s, "err": err}
         runs = {}
-        for i, (name, _, sets, ref_sets) in enumerate(QS_TABLE_SOURCES):
+        for i, (name, _, sets, ref_sets, *prepare) in enumerate(QS_TABLE_SOURCES):
+            for p in prepare:
+                p(ROOT)
             for tag, st in (("compared", sets), ("reference", ref_sets)):
                 if st is None:
                     continue
@@ -285,16 +287,9 @@ def budget(results, args, ctx):
     sources.append(("ODE tolerance (1e-4 vs 1e-7)", knob("string_rtol", "1e-4", "1e-7"), "rtol"))
     sources.append(("string elements (×1 vs ×4)", knob("string_elements", 1, 4), "element_factor"))
     sources.append(("response surface (41×30 vs 81×60)", knob("drill_surface", "41x30", "81x60"), "WOB × rpm points"))
-    # Table grid: the shipped DEM table's force axis is not re-inverted finer yet; its proxy is the stated
-    # synthetic law at 8 log force points (the default table has 9) against 128, on the 8.5 in bit (ROP and MSE).
-    g4, g128 = row_of(results, "table_force_points_log", 8), row_of(results, "table_force_points_log", 128)
-    grid = {n: None for n, _ in figs}
-    if g4 and g128:
-        for n, k in (("ROP", "rop_m_per_h"), ("MSE", "mse_teale_Pa")):
-            e = rel_error(g4["figs"].get(k), g128["figs"].get(k))
-            grid[n] = abs(e) if e is not None else None
-    sources.append(("table grid (proxy: synthetic law, 8 vs 128 force points)", grid, "bit scene"))
-    for name, how, _, ref_sets in QS_TABLE_SOURCES:
+    # Table grid: the shipped DEM table's own scratches re-inverted at a finer force axis (a QS_TABLE_SOURCES
+    # entry below; before decision 112 a synthetic-law proxy stood in for it).
+    for name, how, _, ref_sets, *_ in QS_TABLE_SOURCES:
         g = results.get("budget_table_runs", {}).get(name, {})
         comp, ref = g.get("compared"), (g.get("reference") if ref_sets is not None else {"rc": 0, "summary": s})
         share = {n: None for n, _ in figs}

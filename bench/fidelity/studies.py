@@ -23,12 +23,38 @@ BIT_FIXED = ["model.interval=none"]
 QS_FIXED = ["bit.model.interval=none"]
 # The error budget's table sources: the quickstart on another shipped table against the quickstart on a
 # reference (None: the scene as shipped), each table named with its table scene so that the recipe matches.
-# Each entry: (source name, how, sets of the compared run, sets of the reference run or None).
+# Each entry: (source name, how, sets of the compared run, sets of the reference run or None[, prepare]):
+# `prepare(root)`, where given, makes a file the runs read first.
 def qs_on(table, scene):
     return ["bit.table=tables/" + table, "bit.table_scene=configs/scenes/" + scene, "bit.model.interval=none"]
 
 
+# The shipped fine table re-inverted at a finer force axis (decision 108: from the scratches it keeps, no DEM):
+# a copy of it is given the finer axis by the drill scene's own table scene.
+FINE_GRID_POINTS = 129
+FINE_GRID_TABLE = "runs/fidelity/tables/carthage_scratch_fine_F{}.h5".format(FINE_GRID_POINTS)
+
+
+def qs_on_fine_grid():
+    return ["bit.table=" + FINE_GRID_TABLE, "bit.table_scene=configs/scenes/table_carthage_scratch_fine.yaml",
+            "bit.table_scene.output=" + FINE_GRID_TABLE,
+            "bit.table_scene.grid.force={{from: 0.02 MN/m, to: 1 MN/m, points: {}, spacing: log}}".format(
+                FINE_GRID_POINTS), "bit.model.interval=none"]
+
+
+def copy_shipped_fine_table(root):
+    import os
+    import shutil
+    dst = os.path.join(root, FINE_GRID_TABLE)
+    os.makedirs(os.path.dirname(dst), exist_ok=True)
+    shutil.copyfile(os.path.join(root, "tables", "carthage_scratch_fine.h5"), dst)
+
+
 QS_TABLE_SOURCES = [
+    ("table grid (the DEM table, 33 vs {} force points)".format(FINE_GRID_POINTS),
+     "the quickstart on the shipped fine table (33 log force points) against the same scratches re-inverted at "
+     "{} (decision 108; no DEM run)".format(FINE_GRID_POINTS),
+     ["bit.model.interval=none"], qs_on_fine_grid(), copy_shipped_fine_table),
     ("DEM grain size (R_min 1 vs 0.5 mm)",
      "the quickstart on the R_min 1 mm table (tables/carthage_scratch.h5) against the 0.5 mm one, both with the pile "
      "kept",
@@ -103,8 +129,8 @@ STUDIES = [
         "values": [10, 25, 50, 150, 600, 2400],
         "figures": BIT_FIGS, "cost_keys": ["loaded_microseconds_per_point", "settled_milliseconds_per_point"],
         "note": "The process's wall time is mostly start-up and output; the bit model's own cost per operating point "
-                "is in the last two columns before the figures. On the fine scratch table the settled ROP converges "
-                "from K = 150 on; on the earlier 4-point table (carthage_coarse.h5) it moved by up to 25 % from K to "
+                "is in the last two columns before the figures. On the fine scratch table (33 force points) the settled "
+                "ROP converges from K = 600 on (K = 150 is 12 % high); on the earlier 4-point table (carthage_coarse.h5) it moved by up to 25 % from K to "
                 "K without converging (the settled share's least-squares problem had several near-equal optima).",
     },
     {

@@ -15,12 +15,11 @@ operating:
   bhp: 30.3 MPa             # the quickstart's mud column (1.2 g/cm3 over 2570 m)
 model:
   rings: default            # coarse (50) | default (150) | fine (600) | a number
-                            # measured (docs/fidelity.md, DEM table, 120 kN, 30.3 MPa): coarse 0.17x the cost
-                            # of fine per settled point (2.4 vs 14 ms), ROP/TOB/MSE within 0.01 % of fine;
-                            # default 0.55x (7.9 ms), within 0.001 %. The settled share on the DEM table moves by up to
-                            # 25 % between ring counts without converging: its figures are unresolved there.
-  interpolation: multilinear  # or monotone_cubic: on the DEM table (4 force points) ROP 0.17 vs 3.33 m/h at
-                              # 120 kN; the intervals carry this difference (interval: {spread_k, interpolation})
+                            # measured (docs/fidelity.md, "Rings", the fine table, 80 kN, 30.3 MPa): as loaded,
+                            # every preset within 0.01 % of fine; settled, coarse is 80 % high and default 11.5 %
+                            # high (2.5 ms per point against fine's 9 ms): use fine for a settled figure.
+  interpolation: multilinear  # or monotone_cubic: on the fine table ROP within 0.5 %, settled 2.8 %; the
+                              # intervals carry this difference (interval: {spread_k, interpolation})
   clamp: true               # the settled share loads the gauge cutter to 2.5 MN/m at 80 kN on the fine table,
                             # above its 1 MN/m: clamped, counted and warned (false: an error naming the cutter)
   low_speed: clamp          # near-axis rings below the table's lowest speed use that speed (counted)

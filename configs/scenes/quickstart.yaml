@@ -39,9 +39,9 @@ contact:
   damping: 200000 Ns/m
 solver:
   preset: default   # coarse | default | fine, measured on this scene (docs/fidelity.md, 2-core shared box):
-                    # coarse 1.5 s, 9x faster than fine (13.9 s), ROP and VARD gain +10 %, WOB amplitude +15 %;
-                    # default 3.2 s, 4x faster, ROP and gain within 0.7 %, WOB amplitude within 1.6 % of fine
-                    # (each with model.interval: none, both VARD runs)
+                    # coarse 0.27 s, 5x faster than fine (1.33 s), ROP and VARD gain -2.8 %, WOB amplitude +15 %;
+                    # default 0.35 s, 4x faster, ROP and gain within 0.6 %, WOB amplitude within 1.9 % of fine
+                    # (each with model.interval: none, both VARD runs; 2026-12-18, the 33-point table)
 time:
   duration: 20 s
   output_interval: 1 ms

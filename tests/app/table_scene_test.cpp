@@ -277,27 +277,30 @@ TEST_P(ShippedScratchTable, ReinvertedFromItsScratchesUnderItsRuleIsItselfAndThe
 
 // A table scene whose scratches are already in its table file but whose force axis (or rule below
 // the shallowest scratch) differs is re-inverted from them: no DEM run, and the table a sweep would
-// give (decision 108). Here: the shipped fine table at 17 log forces instead of 9 — every other
-// force is one of the 9, and reads the same — then under the other rule.
+// give (decision 108). Here: the shipped fine table at 2n − 1 log forces instead of its n — every other
+// force is one of the n, and reads the same — then under the other rule.
 TEST(TableScene, ANewForceAxisOrRuleIsReinvertedFromTheScratchesTheTableKeepsWithoutADemRun) {
   const fs::path d = scratch("reinvert");
   const fs::path file = d / "t.h5";
   fs::copy_file(std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch_fine.h5", file);
   const SurrogateTable before = SurrogateTable::read(file);
+  const std::size_t n = before.axis(drillsim::table_axis::force).size(), finer = 2 * n - 1;
+  ASSERT_GE(n, 2u);
   const std::string scene = std::string(DRILLSIM_SOURCE_DIR) + "/configs/scenes/table_carthage_scratch_fine.yaml";
   const std::string base = " --quiet --no-plots --set output=" + file.string();
-  const auto r = run_drillsim("run " + scene + base + " --out " + (d / "out").string() +
-                              " --set 'grid.force={from: 0.02 MN/m, to: 1 MN/m, points: 17, spacing: log}'");
+  const std::string axis =
+      " --set 'grid.force={from: 0.02 MN/m, to: 1 MN/m, points: " + std::to_string(finer) + ", spacing: log}'";
+  const auto r = run_drillsim("run " + scene + base + " --out " + (d / "out").string() + axis);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = summary_of(d);
   EXPECT_TRUE(s.at("reinverted").get<bool>());
   EXPECT_EQ(s.at("runs_ran").get<int>(), 0);
   const SurrogateTable after = SurrogateTable::read(file);
   EXPECT_EQ(after.recipe_hash, s.at("recipe_hash").get<std::string>());  // the scene's own recipe: reused next time
-  ASSERT_EQ(after.axis(drillsim::table_axis::force).size(), 17u);
-  const std::size_t columns = before.case_count() / 9;
-  ASSERT_EQ(after.case_count(), 17 * columns);
-  for (std::size_t j = 0; j < 9; ++j)
+  ASSERT_EQ(after.axis(drillsim::table_axis::force).size(), finer);
+  const std::size_t columns = before.case_count() / n;
+  ASSERT_EQ(after.case_count(), finer * columns);
+  for (std::size_t j = 0; j < n; ++j)
     for (std::size_t c = 0; c < columns; ++c) {
       const auto& a = before.values(j * columns + c);
       const auto& b = after.values(2 * j * columns + c);
@@ -306,8 +309,7 @@ TEST(TableScene, ANewForceAxisOrRuleIsReinvertedFromTheScratchesTheTableKeepsWit
       EXPECT_EQ(after.case_info(2 * j * columns + c).seeds, before.case_info(j * columns + c).seeds);
     }
   // Run again: now current, reused.
-  const auto again = run_drillsim("run " + scene + base + " --out " + (d / "again" / "out").string() +
-                                  " --set 'grid.force={from: 0.02 MN/m, to: 1 MN/m, points: 17, spacing: log}'");
+  const auto again = run_drillsim("run " + scene + base + " --out " + (d / "again" / "out").string() + axis);
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_TRUE(summary_of(d / "again").at("reused").get<bool>());
   // The other rule, on the original axis: only cases below the shallowest scratch move.

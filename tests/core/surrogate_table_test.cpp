@@ -316,6 +316,33 @@ TEST(SurrogateTableFile, RoundTripKeepsAxesFieldsCasesAndProvenance) {
   fs::remove(file);
 }
 
+TEST(SurrogateTableFile, TheCodeThatMadeItAndTheCodeThatReproducedItAreKeptAndRecognised) {
+  // decision 113: a build whose DEM code re-ran cases of the table with the same bits (bench/tables/
+  // check_reproduction.py) is listed, and a reuse under it is not told the code differs.
+  SurrogateTable t = nonlinear_table();
+  t.code_version = "aaaa000000000001";
+  t.reproduced_by = {"bbbb000000000002", "cccc000000000003"};
+  const fs::path file = temp_file("reproduced.h5");
+  t.write(file);
+  const SurrogateTable r = SurrogateTable::read(file);
+  EXPECT_EQ(r.code_version, "aaaa000000000001");
+  EXPECT_EQ(r.reproduced_by, t.reproduced_by);
+  EXPECT_EQ(h5::Reader(file).attribute_string("/", "reproduced_by_code_versions"),
+            "bbbb000000000002, cccc000000000003");
+  for (const char* v : {"aaaa000000000001", "bbbb000000000002", "cccc000000000003"}) EXPECT_TRUE(r.made_or_reproduced_by(v)) << v;
+  EXPECT_FALSE(r.made_or_reproduced_by("dddd000000000004"));
+  EXPECT_FALSE(r.made_or_reproduced_by(""));
+  // A table without the list reads an empty one, and only its maker is recognised.
+  SurrogateTable plain = nonlinear_table();
+  plain.code_version = "aaaa000000000001";
+  plain.write(file);
+  const SurrogateTable p = SurrogateTable::read(file);
+  EXPECT_TRUE(p.reproduced_by.empty());
+  EXPECT_FALSE(h5::Reader(file).has_attribute("/", "reproduced_by_code_versions"));
+  EXPECT_FALSE(p.made_or_reproduced_by("bbbb000000000002"));
+  fs::remove(file);
+}
+
 TEST(SurrogateTableFile, ExtraAxesSurviveTheRoundTripAndCanBePinned) {
   SyntheticTableSpec s;
   s.axes = {{table_axis::force, {1e5, 1e6}}, {table_axis::speed, {1.0, 2.0}}, {table_axis::bhp, {0.0}},
