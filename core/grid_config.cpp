@@ -19,13 +19,23 @@ std::vector<double> make_grid(double from, double to, int points, bool log_spaci
 }
 
 std::vector<double> read_grid(const Config& c, const std::string& key, Quantity q, Bounds bounds, double bare_factor,
-                              bool allow_any_order) {
+                              bool allow_any_order, const GridPointPresets* presets) {
   std::vector<double> g;
   if (c.kind(key) == "map") {
     const Config r = c.child(key);
     const double from = r.quantity("from", q, std::nullopt, bounds, bare_factor);
     const double to = r.quantity("to", q, std::nullopt, bounds, bare_factor);
-    const long points = r.integer("points", std::nullopt, Bounds::at_least(1));
+    long points = 0;
+    const std::string named = r.has("points") && r.kind("points") == "scalar" ? r.string("points") : std::string();
+    const bool is_preset = named == "coarse" || named == "default" || named == "fine";
+    if (is_preset && !presets)
+      r.fail("points", fmt::format("'{}' names a preset, which only a table made from scratches offers on its force "
+                                   "axis (grid.force beside grid.depth: those points cost no DEM run); give a number",
+                                   named));
+    if (is_preset)
+      points = named == "coarse" ? presets->coarse : named == "fine" ? presets->fine : presets->standard;
+    else
+      points = r.integer("points", std::nullopt, Bounds::at_least(1));
     const std::string spacing = r.string("spacing", "linear", {"linear", "log"});
     if (points > 1 && !(to > from)) r.fail("to", fmt::format("must be above 'from' ({:g})", from));
     if (spacing == "log" && !(from > 0)) r.fail("from", "must be > 0 for log spacing");

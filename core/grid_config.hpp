@@ -11,8 +11,15 @@
 
 namespace drillsim {
 
+/// Named point counts a range map's `points` may take instead of a number (`points: default`), where the
+/// caller offers them (a scratch table's force axis, whose points cost no DEM run; decision 114).
+struct GridPointPresets {
+  long coarse = 0, standard = 0, fine = 0;  // the counts of `coarse`, `default`, `fine`
+};
+
 std::vector<double> read_grid(const Config& c, const std::string& key, Quantity q, Bounds bounds = {},
-                              double bare_factor = 1.0, bool allow_any_order = false);
+                              double bare_factor = 1.0, bool allow_any_order = false,
+                              const GridPointPresets* presets = nullptr);
 
 /// `points` values from `from` to `to` inclusive, evenly spaced (linear) or evenly spaced in log.
 std::vector<double> make_grid(double from, double to, int points, bool log_spacing);

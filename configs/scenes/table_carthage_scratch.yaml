@@ -23,7 +23,7 @@ cut:
   output: {snapshot_times: []}
 grid:
   depth: [1.5 mm, 3 mm, 6 mm]                         # the scratches (>= 1.5 R_min: resolved by the grains)
-  force: {from: 0.02 MN/m, to: 1 MN/m, points: 33, spacing: log}  # the thrust axis (decision 112: 9 points until 2026-12-18)
+  force: {from: 0.02 MN/m, to: 1 MN/m, points: default, spacing: log}  # the thrust axis: 33 log points (decisions 112, 114; 9 until 2026-12-18)
   speed: [1 m/s, 3.5 m/s]                           # the quickstart's cutters reach 3.4 m/s
   bhp: [5 MPa, 15 MPa, 30 MPa, 45 MPa]
 realisations: 2

@@ -22,7 +22,10 @@ TableSweepSetup read_table_sweep(const Config& root) {
   // grid.depth: a table made from scratches (decision 102): the runs are scratches at these depths,
   // and grid.force is the table's force axis, each column inverted (scratch_inversion.hpp).
   s.from_scratches = grid.has("depth");
-  const std::vector<double> forces = read_grid(grid, "force", Quantity::ForcePerLength, Bounds::positive());
+  // Its force axis costs no run there, so `points` may be a preset (decision 114; docs/fidelity.md).
+  const GridPointPresets force_presets = scratch_force_point_presets();
+  const std::vector<double> forces = read_grid(grid, "force", Quantity::ForcePerLength, Bounds::positive(), 1.0, false,
+                                               s.from_scratches ? &force_presets : nullptr);
   if (s.from_scratches) {
     s.forces = forces;
     s.plan.axes.push_back({scratch_depth_axis, read_grid(grid, "depth", Quantity::Length, Bounds::positive())});

@@ -19,8 +19,14 @@
 //   seed: 1                                       # base seed the realisations' seeds derive from
 //   work_dir: optional folder for the finished runs (default: next to the table)
 #include "core/config.hpp"
+#include "core/grid_config.hpp"
 #include "cutter_dem/sweep/table_sweep.hpp"
 
 namespace drillsim::dem {
+
+/// A scratch table's force-axis presets (`grid.force.points: coarse | default | fine`): 9, 33, 129 log
+/// points; measured on the quickstart against 129, 9 points are 3–9 % off and 33 within 0.5 % (decisions
+/// 112, 114). A table of force-controlled cuts takes a number (each point there is a DEM run).
+inline GridPointPresets scratch_force_point_presets() { return {9, 33, 129}; }
 TableSweepSetup read_table_sweep(const Config& root);
 }  // namespace drillsim::dem

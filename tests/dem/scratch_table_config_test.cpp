@@ -97,3 +97,23 @@ TEST(ScratchTableConfig, TheRuleBelowTheShallowestScratchIsReadAndIsPartOfTheTab
   const std::string not_scratch = error_of({"inversion={below_shallowest: origin}"});
   EXPECT_NE(not_scratch.find("inversion"), std::string::npos) << not_scratch;
 }
+
+// A scratch table's force axis costs no DEM run, so its point count may be a preset (decision 114):
+// coarse 9, default 33, fine 129 log points, the same axis as the number; a cut table, where each
+// force is a run, takes a number and says why a preset name is refused.
+TEST(ScratchTableConfig, TheForceAxisPointsMayBeAPresetOnAScratchTableOnly) {
+  for (const auto& [name, n] : {std::pair{"coarse", 9u}, std::pair{"default", 33u}, std::pair{"fine", 129u}}) {
+    const auto preset = read_with(plus(kScratch, {std::string("grid.force={from: 0.02 MN/m, to: 1 MN/m, points: ") +
+                                                  name + ", spacing: log}"}));
+    const auto number = read_with(plus(kScratch, {"grid.force={from: 0.02 MN/m, to: 1 MN/m, points: " +
+                                                  std::to_string(n) + ", spacing: log}"}));
+    ASSERT_EQ(preset.forces.size(), n) << name;
+    EXPECT_EQ(preset.forces, number.forces) << name;
+  }
+  const std::string why = error_of({"grid.force={from: 0.2 MN/m, to: 0.4 MN/m, points: default, spacing: log}"});
+  EXPECT_NE(why.find("grid.force.points"), std::string::npos) << why;
+  EXPECT_NE(why.find("made from scratches"), std::string::npos) << why;
+  EXPECT_NE(error_of(plus(kScratch, {"grid.force={from: 0.02 MN/m, to: 1 MN/m, points: medium, spacing: log}"}))
+                .find("points"),
+            std::string::npos);
+}
