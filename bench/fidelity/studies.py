@@ -234,6 +234,27 @@ STUDIES = [
         "values": ["coarse", "default", "fine"],
         "figures": QS_FIGS,
     },
+    # ---- DEM: the UCS test of the default material (the calibration's reference case) -------------
+    {
+        "name": "ucs_preset", "group": "dem", "quick": True,
+        "title": "UCS test of the default material: fidelity preset (timestep safety and platen speed; R_min 1.4 mm)",
+        "scene": "configs/scenes/ucs_carthage.yaml", "fixed": [], "knob": "fidelity",
+        "values": ["coarse", "default", "fine"],
+        "figures": ["ucs_Pa", "youngs_modulus_Pa", "poisson_ratio"], "cost_keys": ["particles", "steps", "loop_seconds"],
+        "note": "coarse: timestep safety 0.9, platen 0.1 m/s; default 0.8, 0.05 m/s; fine 0.5, 0.025 m/s (the "
+                "platen speed is the knob that matters: a quasi-static test needs it slow against the specimen's "
+                "wave transit). One packing (seed 1).",
+    },
+    {
+        "name": "ucs_grain_size", "group": "dem", "quick": True,
+        "title": "UCS test of the default material: grain size R_min (default preset)",
+        "scene": "configs/scenes/ucs_carthage.yaml", "fixed": [], "knob": "specimen.radius_min",
+        "values": ["1.4 mm", "1 mm", "0.7 mm", "0.5 mm"],
+        "figures": ["ucs_Pa", "youngs_modulus_Pa", "poisson_ratio"], "cost_keys": ["particles", "steps", "loop_seconds"],
+        "note": "Each row a new packing of the 50 x 100 mm specimen (its scatter is part of each row's error). The bond "
+                "strengths are held fixed, so the UCS of a bonded-particle model drifts with R_min as "
+                "docs/dem_calibration.md shows; the calibration is made at a stated R_min for that reason.",
+    },
     # ---- DEM (the scratch that makes the shipped tables) ---------------------------------------
     {
         "name": "dem_grain_size", "group": "dem", "quick": False,
