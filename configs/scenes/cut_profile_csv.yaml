@@ -2,7 +2,10 @@
 # MN/m; linear between samples, held after the end), otherwise the reference cut.
 #   drillsim run configs/scenes/cut_profile_csv.yaml --out out/cut_csv
 scene: cut
-fidelity: default            # coarse | default | fine (R_min, specimen, duration, timestep safety)
+fidelity: default            # coarse | default | fine (R_min 1.4 / 1 / 0.5 mm where specimen.radius_min is not
+                             # given, specimen, duration, timestep safety); measured on the 1.5 mm scratch at 30 MPa
+                             # (docs/fidelity.md, "Grain size"): coarse 0.04x the cost of fine, F_h +30 %, thrust
+                             # +124 %; default 0.10x, F_h +18 %, thrust +70 % (the safety alone moves nothing)
 material: ../materials/carthage_limestone.yaml
 specimen:
   length: 300 mm

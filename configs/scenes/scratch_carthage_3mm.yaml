@@ -5,7 +5,8 @@
 #   ... --set numerics.damping=dashpots --set material.contact.rolling_friction=0.3
 # (for sweeps over the depth of cut: scene scratch, configs/scenes/scratch_carthage.yaml, docs/scratch.md)
 scene: cut
-fidelity: default
+fidelity: default    # coarse 0.04x the cost of fine, F_h +30 %, thrust +124 %; default 0.10x, +18 % / +70 %
+                     # (R_min 1.4 / 1 / 0.5 mm; the 1.5 mm scratch at 30 MPa, docs/fidelity.md, "Grain size")
 material: ../materials/carthage_limestone.yaml
 specimen: {length: 150 mm, depth: 30 mm, radius_min: 1 mm}
 cutter: ../cutters/pdc_13mm_20deg.yaml

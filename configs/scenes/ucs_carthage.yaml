@@ -4,6 +4,8 @@
 scene: ucs
 material: ../materials/carthage_limestone.yaml
 fidelity: default          # coarse | default | fine: timestep safety 0.9/0.8/0.5, platen speed 0.1/0.05/0.025 m/s
+                           # measured (docs/fidelity.md, "The UCS test"): coarse 0.16x the loop of fine, default
+                           # 0.32x, both within 0.5 % of fine on UCS, E and nu
 specimen:
   width: 50 mm
   height: 100 mm
