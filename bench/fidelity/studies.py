@@ -42,6 +42,19 @@ def qs_on_fine_grid():
                 FINE_GRID_POINTS), "bit.model.interval=none"]
 
 
+def fine_table_at(ctx, points):
+    """--set strings that make the quickstart read the shipped fine table's scratches re-inverted at `points`
+    (a preset name or a number) from a copy under the study's folder (decision 108: no DEM run)."""
+    import os
+    import shutil
+    rel = os.path.join(ctx["out"], "tables", "carthage_scratch_fine_{}.h5".format(points))
+    os.makedirs(os.path.join(ctx["root"], os.path.dirname(rel)), exist_ok=True)
+    shutil.copyfile(os.path.join(ctx["root"], "tables", "carthage_scratch_fine.h5"), os.path.join(ctx["root"], rel))
+    return ["bit.table=" + rel, "bit.table_scene=configs/scenes/table_carthage_scratch_fine.yaml",
+            "bit.table_scene.output=" + rel,
+            "bit.table_scene.grid.force={{from: 0.02 MN/m, to: 1 MN/m, points: {}, spacing: log}}".format(points)]
+
+
 def copy_shipped_fine_table(root):
     import os
     import shutil
@@ -186,6 +199,17 @@ STUDIES = [
         "values": [2, 3, 5, 9, 17],
         "sets": lambda v, ctx: ["table=" + synthetic_table(ctx, 32, "log", v)],
         "figures": BIT_FIGS,
+    },
+    {
+        "name": "table_force_presets", "group": "table", "quick": True,
+        "title": "quickstart: the scratch table's force-axis presets (grid.force.points; the shipped fine table re-inverted)",
+        "scene": QS, "fixed": QS_FIXED, "knob": "grid.force.points",
+        "values": ["coarse", 17, "default", 65, "fine"],
+        "sets": lambda v, ctx: fine_table_at(ctx, v),
+        "figures": QS_FIGS,
+        "note": "coarse 9, default 33, fine 129 log points from 0.02 to 1 MN/m (decision 114), with 17 and 65 between. "
+                "Each row re-inverts the shipped fine table's 64 scratches at that axis (milliseconds, no DEM run), "
+                "so the wall time is the quickstart's own.",
     },
     {
         "name": "drill_rings", "group": "bit", "quick": True,
