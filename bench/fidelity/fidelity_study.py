@@ -397,6 +397,9 @@ def main():
     with open(DOC + ".tmp", "w") as f:
         f.write(text)
     os.replace(DOC + ".tmp", DOC)
+    if args.all:  # the coupling row's DEM check (about 6 minutes on 2 threads) and its plot; its table is by hand
+        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "coupling_check.py"), "--out",
+                        os.path.join(args.out, "coupling")], cwd=ROOT, check=False)
     print("wrote docs/fidelity.md ({:.0f} s)".format(time.time() - t_all))
 
 
