@@ -239,12 +239,11 @@ def budget(results, args, ctx):
         rc, wall, rss, s, err = run_case(args.binary, QS, [], out)
         results["budget_run"] = {"rc": rc, "wall": wall, "rss_mib": rss, "summary": s, "err": err}
         runs = {}
-        for i, (name, _, sets, ref_sets, *prepare) in enumerate(QS_TABLE_SOURCES):
-            for p in prepare:
-                p(ROOT)
+        for i, (name, _, sets, ref_sets) in enumerate(QS_TABLE_SOURCES):
             for tag, st in (("compared", sets), ("reference", ref_sets)):
                 if st is None:
                     continue
+                st = st(ROOT) if callable(st) else st
                 rc, wall, rss, s_, err = run_case(args.binary, QS, st, os.path.join(args.out, "budget", "table_{}_{}".format(i, tag)))
                 runs.setdefault(name, {})[tag] = {"rc": rc, "summary": s_, "err": err}
         results["budget_table_runs"] = runs
@@ -289,7 +288,7 @@ def budget(results, args, ctx):
     sources.append(("response surface (41×30 vs 81×60)", knob("drill_surface", "41x30", "81x60"), "WOB × rpm points"))
     # Table grid: the shipped DEM table's own scratches re-inverted at a finer force axis (a QS_TABLE_SOURCES
     # entry below; before decision 112 a synthetic-law proxy stood in for it).
-    for name, how, _, ref_sets, *_ in QS_TABLE_SOURCES:
+    for name, how, _, ref_sets in QS_TABLE_SOURCES:
         g = results.get("budget_table_runs", {}).get(name, {})
         comp, ref = g.get("compared"), (g.get("reference") if ref_sets is not None else {"rc": 0, "summary": s})
         share = {n: None for n, _ in figs}

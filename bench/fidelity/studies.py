@@ -23,28 +23,17 @@ BIT_FIXED = ["model.interval=none"]
 QS_FIXED = ["bit.model.interval=none"]
 # The error budget's table sources: the quickstart on another shipped table against the quickstart on a
 # reference (None: the scene as shipped), each table named with its table scene so that the recipe matches.
-# Each entry: (source name, how, sets of the compared run, sets of the reference run or None[, prepare]):
-# `prepare(root)`, where given, makes a file the runs read first.
+# Each entry: (source name, how, sets of the compared run, sets of the reference run or None); a set list may
+# be a function of the repository's root that makes the file its run reads and returns the sets.
 def qs_on(table, scene):
     return ["bit.table=tables/" + table, "bit.table_scene=configs/scenes/" + scene, "bit.model.interval=none"]
 
 
-# The shipped fine table re-inverted at a finer force axis (decision 108: from the scratches it keeps, no DEM):
-# a copy of it is given the finer axis by the drill scene's own table scene.
-FINE_GRID_POINTS = 129
-FINE_GRID_TABLE = "runs/fidelity/tables/carthage_scratch_fine_F{}.h5".format(FINE_GRID_POINTS)
-
-
-def qs_on_fine_grid():
-    return ["bit.table=" + FINE_GRID_TABLE, "bit.table_scene=configs/scenes/table_carthage_scratch_fine.yaml",
-            "bit.table_scene.output=" + FINE_GRID_TABLE,
-            "bit.table_scene.grid.force={{from: 0.02 MN/m, to: 1 MN/m, points: {}, spacing: log}}".format(
-                FINE_GRID_POINTS), "bit.model.interval=none"]
-
-
+# The shipped fine table's scratches re-inverted at another force axis (decision 108: no DEM run): the drill
+# scene's own table scene gives a copy of the shipped file the axis asked for.
 def fine_table_at(ctx, points):
-    """--set strings that make the quickstart read the shipped fine table's scratches re-inverted at `points`
-    (a preset name or a number) from a copy under the study's folder (decision 108: no DEM run)."""
+    """Copies the shipped fine table under ctx["out"]/tables and returns the --set strings that make the quickstart
+    read it re-inverted at `points` (a number or a preset name of grid.force.points)."""
     import os
     import shutil
     rel = os.path.join(ctx["out"], "tables", "carthage_scratch_fine_{}.h5".format(points))
@@ -55,19 +44,19 @@ def fine_table_at(ctx, points):
             "bit.table_scene.grid.force={{from: 0.02 MN/m, to: 1 MN/m, points: {}, spacing: log}}".format(points)]
 
 
-def copy_shipped_fine_table(root):
-    import os
-    import shutil
-    dst = os.path.join(root, FINE_GRID_TABLE)
-    os.makedirs(os.path.dirname(dst), exist_ok=True)
-    shutil.copyfile(os.path.join(root, "tables", "carthage_scratch_fine.h5"), dst)
+# The budget's grid row: the default table against its scratches at 129 points, under runs/fidelity.
+FINE_GRID_POINTS = 129
+
+
+def fine_grid_sets(root):
+    return fine_table_at({"root": root, "out": "runs/fidelity"}, FINE_GRID_POINTS) + ["bit.model.interval=none"]
 
 
 QS_TABLE_SOURCES = [
     ("table grid (the DEM table, 33 vs {} force points)".format(FINE_GRID_POINTS),
      "the quickstart on the shipped fine table (33 log force points) against the same scratches re-inverted at "
      "{} (decision 108; no DEM run)".format(FINE_GRID_POINTS),
-     ["bit.model.interval=none"], qs_on_fine_grid(), copy_shipped_fine_table),
+     ["bit.model.interval=none"], fine_grid_sets),
     ("DEM grain size (R_min 1 vs 0.5 mm)",
      "the quickstart on the R_min 1 mm table (tables/carthage_scratch.h5) against the 0.5 mm one, both with the pile "
      "kept",

@@ -216,11 +216,8 @@ CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
   // Profiles the DEM cannot resolve are refused here, naming their key (validate() checks again).
   const double dt = estimated_timestep(s);
   for (const auto& [key, prof] : {std::pair<const char*, const TimeProfile*>{"force", &s.force}, {"speed", &s.speed},
-                                  {bhp_key, &s.bhp}})
-    if (prof->shortest_period() < 20.0 * dt)
-      ld.fail(key, fmt::format("the profile {} has a period of {:.3g} s, only {:.1f} timesteps of about {:.3g} s: "
-                               "the DEM cannot follow it (need at least 20 timesteps per period)",
-                               prof->describe(), prof->shortest_period(), prof->shortest_period() / dt, dt));
+                                  {bhp_key, &s.bhp}, {"depth", &s.depth_profile}})
+    if (const std::string why = unresolved_profile(*prof, dt); !why.empty()) ld.fail(key, why);
   // Each inconsistency at its own key (a snapshot time at output.snapshot_times, a short specimen at
   // specimen.length, ...), all of them together.
   const std::pair<const char*, const Config*> maps[] = {{"specimen", &sp}, {"loading", &ld},       {"numerics", &nu},

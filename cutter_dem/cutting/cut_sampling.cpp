@@ -8,9 +8,7 @@ namespace drillsim::dem::cutting {
 
 std::vector<std::string> undersampled_profiles(const CutSetup& s) {
   std::vector<std::string> out;
-  for (const auto& [key, p] : {std::pair<const char*, const TimeProfile*>{"loading.force", &s.force},
-                               {"loading.speed", &s.speed}, {"loading.pressure", &s.bhp},
-                               {"loading.depth", &s.depth_profile}}) {
+  for (const auto& [key, p] : s.load_profiles()) {
     if (p->kind() != TimeProfile::Kind::Sines) continue;  // a table's spacing is not a period
     const double period = p->shortest_period();
     if (!std::isfinite(period) || !(s.output_interval > 0)) continue;

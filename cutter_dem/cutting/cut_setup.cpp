@@ -24,6 +24,14 @@ double estimated_timestep(const CutSetup& s) {
   return s.numerics.timestep_safety * std::sqrt(mass / k);
 }
 
+std::string unresolved_profile(const TimeProfile& p, double dt) {
+  const double period = p.shortest_period();
+  if (!(period < 20.0 * dt)) return {};
+  return fmt::format("the profile {} has a period of {:.3g} s, only {:.1f} timesteps of about {:.3g} s: the DEM cannot "
+                     "follow it (need at least 20 timesteps per period)",
+                     p.describe(), period, period / dt, dt);
+}
+
 std::vector<CutSetup::Problem> CutSetup::problems() const {
   std::vector<Problem> out;
   // Each problem at the key a user would change (dotted from the cut's root, as in the scene file).
@@ -68,14 +76,8 @@ std::vector<CutSetup::Problem> CutSetup::problems() const {
   if (bhp.lower_bound() < 0)
     fail("loading.pressure", fmt::format("pressure: the pressure must never be negative (profile {})", bhp.describe()));
   const double dt = estimated_timestep(*this);
-  for (const auto& [key, p] : {std::pair<const char*, const TimeProfile*>{"loading.force", &force},
-                               {"loading.speed", &speed}, {"loading.pressure", &bhp}, {"loading.depth", &depth_profile}}) {
-    const double period = p->shortest_period();
-    if (period < 20.0 * dt)
-      fail(key, fmt::format("the profile {} has a period of {:.3g} s, only {:.1f} timesteps of about {:.3g} s: the DEM "
-                            "cannot follow it (need at least 20 timesteps per period)",
-                            p->describe(), period, period / dt, dt));
-  }
+  for (const auto& [key, p] : load_profiles())
+    if (const std::string why = unresolved_profile(*p, dt); !why.empty()) fail(key, why);
   if (!(ramp_time > 0) || !(settle_time >= ramp_time))
     fail(!(ramp_time > 0) ? "loading.ramp_time" : "loading.settle_time",
          "ramp_time must be > 0 and settle_time >= ramp_time");

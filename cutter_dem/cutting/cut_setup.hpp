@@ -8,6 +8,7 @@
 //             pressure are ramped up over `ramp_time` and held until `settle_time` (cutter damped);
 //   cut       t = 0: the horizontal velocity V(t) is imposed, F(t), P(t) follow their profiles;
 //             the cutter's vertical motion is dynamic (mass, F, the rock's reaction, the pressure).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -84,6 +85,17 @@ struct CutSetup {
   CutStopRule stop;
   int threads = 1;                 // OpenMP threads inside this run (results do not depend on it)
 
+  /// The loads in time with the scene keys they are read from: force, speed, pressure and a scratch's
+  /// depth (a constant has no period; the depth is constant unless it varies).
+  struct LoadProfile {
+    const char* key;
+    const TimeProfile* profile;
+  };
+  std::array<LoadProfile, 4> load_profiles() const {
+    return {{{"loading.force", &force}, {"loading.speed", &speed}, {"loading.pressure", &bhp},
+             {"loading.depth", &depth_profile}}};
+  }
+
   /// One impossible or unstable combination: the scene key it is best reported at (dotted, from the
   /// cut's root: "stop.duration", "output.snapshot_times", "specimen.length") and what is wrong.
   struct Problem {
@@ -106,4 +118,6 @@ namespace drillsim::dem::cutting {
 /// A lower estimate of the run's timestep (smallest grain, six stiff neighbours), s: used to
 /// refuse profiles the DEM cannot resolve before any work starts.
 double estimated_timestep(const CutSetup& s);
+/// Why the DEM cannot follow profile `p` at timestep dt (its shortest period under 20 steps), or "".
+std::string unresolved_profile(const TimeProfile& p, double dt);
 }  // namespace drillsim::dem::cutting
