@@ -46,7 +46,7 @@ TEST(CutScratchDepthProfile, TheTipFollowsTheDepthBelowTheSurface) {
 
 TEST(CutScratchDepthProfile, AProfileThatLeavesTheRockOrNearsTheBottomIsRefusedAtLoadingDepth) {
   // 2 mm × (1 ± 1.2) goes above the surface; 13 mm × (1 ± 0.9) reaches 24.7 mm, past 30 − 4 × 1.66 mm.
-  for (const auto [mean, amplitude] : {std::pair{2e-3, 1.2}, std::pair{13e-3, 0.9}}) {
+  for (const auto& [mean, amplitude] : {std::pair{2e-3, 1.2}, std::pair{13e-3, 0.9}}) {
     CutSetup s = scratch_with_depth(TimeProfile::sines(mean, {SineTerm{amplitude, 400.0, 0.0}}));
     try {
       s.validate();
