@@ -152,7 +152,7 @@ STUDIES = [
         "values": ["multilinear", "monotone_cubic"],
         "figures": LAB_FIGS, "reference_row": 0,
         "note": "Two schemes, no 'finest': the monotone-cubic value against the multilinear one (the default). The "
-                "granite tables have 4 force points, so the scheme matters more here than on the quickstart's 9.",
+                "granite tables have 4 force points, so the scheme matters more here than on the quickstart's 33.",
     },
     {
         "name": "bit_interpolation", "group": "table", "quick": True,
