@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The loose pile ahead of a 2D scratch at pressure (docs/fidelity.md, "Simulated time"; decision 107):
 runs the 3 mm frame-invariant scratch at 30 MPa over 320 mm of cut on a 400 mm specimen with the loose
-debris kept and flushed (`loading.debris: above_surface`), prints F_h and the thrust averaged over 40 mm
+debris kept, flushed (`loading.debris: above_surface`) and capped at the 3D side-flow height
+(`loading.debris: side_flow`, decision 115), prints F_h and the thrust averaged over 40 mm
 windows of cut and over the first 20/40/80/160/320 mm, and draws the kept run's snapshots after 80 and
 320 mm side by side (docs/img/scratch3mm_30MPa_pile_growth.png).
 
-    /usr/bin/python3 bench/cutting/pile_growth.py            # both runs (about 6 + 5 min on one core), then the figures
+    /usr/bin/python3 bench/cutting/pile_growth.py            # the three runs (about 6 + 5 + 5 min on one core), then the figures
+    /usr/bin/python3 bench/cutting/pile_growth.py --rules side_flow   # run only that rule, read the others' runs
     /usr/bin/python3 bench/cutting/pile_growth.py --no-run   # the figures from runs already in runs/pile_growth/
 """
 import argparse
@@ -70,12 +72,16 @@ def main():
     ap.add_argument("--no-run", action="store_true", help="use the runs already in --out")
     ap.add_argument("--out", default="runs/pile_growth")
     ap.add_argument("--binary", default=os.path.join(ROOT, "build", "drillsim"))
+    ap.add_argument("--rules", default="keep,above_surface,side_flow", help="the debris rules to run (comma-separated)")
     args = ap.parse_args()
-    outs = {r: os.path.join(args.out, r) for r in ("keep", "above_surface")}
+    outs = {r: os.path.join(args.out, r) for r in ("keep", "above_surface", "side_flow")}
     if not args.no_run:
-        for rule, out in outs.items():
-            run(args.binary, out, rule)
+        for rule in args.rules.split(","):
+            run(args.binary, outs[rule], rule)
     for rule, out in outs.items():
+        if not os.path.exists(os.path.join(ROOT, out, "timeseries.csv")):
+            print("debris {}: no run in {}".format(rule, out))
+            continue
         rows, firsts = windows(out)
         print("debris {}: F_h / thrust (kN/m) per 40 mm of cut".format(rule))
         for a, b, f, th in rows:

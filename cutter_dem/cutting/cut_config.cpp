@@ -177,7 +177,17 @@ CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
   s.vertical_damping = ld.number("vertical_damping", s.vertical_damping, Bounds::non_negative());  // N s/m per m
   s.confining_stress = ld.quantity("confining_stress", Quantity::Pressure, 0.0, Bounds::non_negative());
   s.cleaning_fraction = ld.number("cleaning_fraction", 0.0, Bounds::fraction());
-  s.debris = debris_rule_from(ld.string("debris", debris_rule_name(s.debris), {"keep", "junk_slot", "above_surface"}));
+  s.debris = debris_rule_from(
+      ld.string("debris", debris_rule_name(s.debris), {"keep", "junk_slot", "above_surface", "side_flow"}));
+  if (ld.has("side_flow")) {
+    const Config sf = ld.child_or_empty("side_flow");
+    if (s.debris != DebrisRule::side_flow)
+      ld.fail("side_flow", "loading.side_flow sets the side_flow debris rule's cap; this cut's loading.debris is " +
+                               std::string(debris_rule_name(s.debris)) + " (give loading.debris: side_flow, or remove it)");
+    s.side_flow.cutter_width = sf.quantity("cutter_width", Quantity::Length, s.side_flow.cutter_width, Bounds::positive());
+    s.side_flow.repose_angle =
+        sf.quantity("repose_angle", Quantity::Angle, s.side_flow.repose_angle, Bounds{0.0, 1.5707963267948966, true, true});
+  }
   s.frame = frame_kind(ld.string("frame", frame_name(s.frame), {"moving_cutter", "moving_rock"}));
 
   const Config nu = root.child_or_empty("numerics");

@@ -414,7 +414,7 @@ class CutRun {
       const Point tip = cutter_tip(w_, cutter_);
       const Particles& P = w_.particles();
       std::vector<ParticleId> gone;
-      for (std::size_t k : debris_to_remove(s_.debris, P, intact_bonds_per_particle(w_), {tip, face_height(s_.cutter), surface_}))
+      for (std::size_t k : debris_to_remove(s_.debris, P, intact_bonds_per_particle(w_), {tip, face_height(s_.cutter), surface_, s_.side_flow.cap_height()}))
         gone.push_back(P.id[k]);
       for (ParticleId id : gone) w_.remove_particle(id);
     }

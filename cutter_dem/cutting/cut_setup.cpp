@@ -182,9 +182,11 @@ std::string cut_recipe(const CutSetup& s) {
                    s.start_offset, s.ramp_time, s.settle_time, s.settle_damping, s.confining_stress, s.cleaning_fraction,
                    s.vertical_damping,
                    // junk_slot as the recipe wrote it before the rule had a name; keep adds nothing.
-                   s.debris == DebrisRule::junk_slot       ? " junk 1"
-                   : s.debris == DebrisRule::above_surface ? " debris above_surface"
-                                                           : "",
+                   s.debris == DebrisRule::junk_slot       ? std::string(" junk 1")
+                   : s.debris == DebrisRule::above_surface ? std::string(" debris above_surface")
+                   : s.debris == DebrisRule::side_flow
+                       ? fmt::format(" debris side_flow D {:.17g} phi {:.17g}", s.side_flow.cutter_width, s.side_flow.repose_angle)
+                       : std::string(),
                    s.frame == CutFrameKind::MovingRock ? " frame moving_rock" : "");
   if (s.control == CutControl::Depth) t += fmt::format("control depth {:.17g}\n", s.depth_of_cut);  // only when set
   if (s.depth_varies()) t += fmt::format("depth profile {}\n", s.depth_profile.describe());

@@ -57,8 +57,10 @@ struct CutSetup {
   double vertical_damping = 0.0;   // N·s/m per metre of thickness
   double confining_stress = 0.0;   // Pa; > 0: the side walls are servo walls holding it
   double cleaning_fraction = 0.0;  // of the fully debonded particles behind the cutter, removed
-  // What is removed of the loose debris (debris_rule.hpp: keep, junk_slot, above_surface).
+  // What is removed of the loose debris (debris_rule.hpp: keep, junk_slot, above_surface, side_flow),
+  // and side_flow's cutter width and angle of repose (its cap h_s = (D/2)·tan φ_c over the surface).
   DebrisRule debris = DebrisRule::keep;
+  SideFlow side_flow;
   // The frame of the run (cut_frame.hpp): the cutter moves at V (default), or the rock at −V with
   // the cutter held horizontally (the Galilean test; docs/cutting.md).
   CutFrameKind frame = CutFrameKind::MovingCutter;

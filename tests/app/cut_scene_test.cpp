@@ -63,6 +63,22 @@ TEST(CutScene, UnknownFrameIsRefusedNamingTheKey) {
   EXPECT_NE(r.output.find("loading.frame"), std::string::npos) << r.output;
 }
 
+TEST(CutScene, SideFlowDebrisKeysAreCheckedNamingTheKey) {
+  // loading.side_flow belongs to loading.debris: side_flow; its width > 0 and its angle in (0°, 90°).
+  struct Case { const char* loading; const char* key; int code; };
+  for (const Case& c :
+       {Case{"1 MN/m\n  debris: side_flow", "", 0},
+        Case{"1 MN/m\n  debris: side_flow\n  side_flow: {cutter_width: 16 mm, repose_angle: 38 deg}", "", 0},
+        Case{"1 MN/m\n  side_flow: {cutter_width: 16 mm}", "loading.side_flow", 2},
+        Case{"1 MN/m\n  debris: side_flow\n  side_flow: {cutter_width: 0 mm}", "loading.side_flow.cutter_width", 2},
+        Case{"1 MN/m\n  debris: side_flow\n  side_flow: {repose_angle: 90 deg}", "loading.side_flow.repose_angle", 2},
+        Case{"1 MN/m\n  debris: side_flow\n  side_flow: {angle: 30 deg}", "loading.side_flow.angle", 2}}) {
+    const auto r = drillsim::testing::run_drillsim("validate " + scene_with_force("side_flow", c.loading).string());
+    EXPECT_EQ(r.exit_code, c.code) << c.loading << ": " << r.output;
+    EXPECT_NE(r.output.find(c.key), std::string::npos) << c.loading << ": " << r.output;
+  }
+}
+
 TEST(CutScene, BadDampingIsRefusedNamingTheKey) {
   // An unknown damping kind, a restitution outside the dashpot's range, the other kind's parameter:
   // exit 2 before any work, naming the key.

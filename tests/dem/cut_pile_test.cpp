@@ -20,14 +20,15 @@ struct PileScratch {
   double removed = 0;  // grains removed by the debris rule by the end
 };
 
-PileScratch scratch_at_30_mpa(DebrisRule debris) {
-  CutSetup s = test_cuts::small_cut(1.0, 0.02);
+PileScratch scratch_at_30_mpa(DebrisRule debris, SideFlow side_flow = {}, double duration = 0.02) {
+  CutSetup s = test_cuts::small_cut(1.0, duration);
   s.specimen.length = 0.08;
   s.control = CutControl::Depth;
   s.depth_of_cut = 2e-3;
   s.numerics.damping = DampingKind::Relative;
   s.bhp = TimeProfile::constant(30e6);
   s.debris = debris;
+  s.side_flow = side_flow;
   const CutResult r = run_cut(s);
   const double removed = r.series.particles_removed.empty() ? 0.0 : r.series.particles_removed.back();
   std::printf("debris %s: F_h %.4g +- %.2g kN/m, thrust %.4g +- %.2g kN/m, removed %.0f\n", debris_rule_name(debris),
@@ -46,6 +47,21 @@ TEST(CutPile, AtPressureTheLoosePileAheadOfThe2DCutterCarriesPartOfFhAndFlushing
   const double se = std::hypot(k.mean_horizontal_force_stderr_N_per_m, f.mean_horizontal_force_stderr_N_per_m);
   EXPECT_GT(k.mean_horizontal_force_N_per_m - f.mean_horizontal_force_N_per_m, 2.0 * se);
   EXPECT_LT(f.mean_horizontal_force_N_per_m, 0.8 * k.mean_horizontal_force_N_per_m);
+}
+
+// side_flow's cap reaches the cut: with a cap above anything the 2 mm scratch lifts it is the kept run and with a
+// vanishing cap the flushed run, to the bit (the same trajectory, the same grains removed). 10 ms of the scratch.
+TEST(CutPile, SideFlowIsTheKeptRunUnderAHighCapAndTheFlushedRunUnderAVanishingOne) {
+  const double tiny = 1e-9, steep = 1.5707;  // rad: a cap of 3 nm; tan(steep) ~ 1e4, a cap of ~65 m
+  const PileScratch kept = scratch_at_30_mpa(DebrisRule::keep, {}, 0.01);
+  const PileScratch flushed = scratch_at_30_mpa(DebrisRule::above_surface, {}, 0.01);
+  const PileScratch high = scratch_at_30_mpa(DebrisRule::side_flow, {0.013, steep}, 0.01);
+  const PileScratch low = scratch_at_30_mpa(DebrisRule::side_flow, {0.013, tiny}, 0.01);
+  ASSERT_GT(flushed.removed, kept.removed);  // the flushed run did remove grains in 10 ms, so the two differ
+  EXPECT_EQ(high.removed, kept.removed);
+  EXPECT_EQ(high.figures.mean_horizontal_force_N_per_m, kept.figures.mean_horizontal_force_N_per_m);
+  EXPECT_EQ(low.removed, flushed.removed);
+  EXPECT_EQ(low.figures.mean_horizontal_force_N_per_m, flushed.figures.mean_horizontal_force_N_per_m);
 }
 
 }  // namespace drillsim::dem::cutting
