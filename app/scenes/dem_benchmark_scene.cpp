@@ -61,6 +61,11 @@ class DemBenchmarkScene : public Scene {
     const auto& st = world.stage_times();
     for (int s = 0; s < dem::StageTimes::count; ++s)
       summary.set(fmt::format("stage_{}_seconds", dem::StageTimes::names[s]), st.seconds[s]);
+    // Threaded runs: each thread's busy seconds in the two parallel stages (the rest of the stage it waited).
+    for (std::size_t k = 0; k < st.thread_busy.size(); ++k) {
+      summary.set(fmt::format("stage_forces_busy_seconds_thread_{}", k), st.thread_busy[k][0]);
+      summary.set(fmt::format("stage_integrate_busy_seconds_thread_{}", k), st.thread_busy[k][1]);
+    }
 
     h5::Writer out(ctx.out_dir / "results.h5");
     const dem::Particles& P = world.particles();

@@ -54,8 +54,32 @@ void BM_BondedCompression(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   World w = bonded_world();
   w.run(300);  // first rebuilds, platen contact
+  const StageTimes before = w.stage_times();
   for (auto _ : state) w.run(200);
   const double n = static_cast<double>(w.particles().size());
+  // Where the timed steps went (World::stage_times): the serial stages' share of the step, and on two or more
+  // threads the parallel stages' wall time less the threads' mean busy time (the waits for the slower thread),
+  // as shares of the timed steps' stage time (bench/dem/thread_scaling.py reads them).
+  const StageTimes& after = w.stage_times();
+  double total = 0, serial = 0, parallel = 0;
+  for (int k = 0; k < StageTimes::count; ++k) total += after.seconds[k] - before.seconds[k];
+  serial = (after.seconds[0] - before.seconds[0]) + (after.seconds[3] - before.seconds[3]);
+  parallel = total - serial;
+  state.counters["stage_serial_share"] = total > 0 ? serial / total : 0.0;
+  if (after.thread_busy.size() > 1) {
+    double busy_sum = 0;
+    const int threads = static_cast<int>(state.range(0));
+    for (int t = 0; t < threads; ++t) {
+      const auto& a = after.thread_busy[static_cast<std::size_t>(t)];
+      const double b0 = t < static_cast<int>(before.thread_busy.size())
+                            ? before.thread_busy[static_cast<std::size_t>(t)][0] + before.thread_busy[static_cast<std::size_t>(t)][1]
+                            : 0.0;
+      const double busy = a[0] + a[1] - b0;
+      busy_sum += busy;
+      state.counters["thread_busy_s_" + std::to_string(t)] = busy;
+    }
+    state.counters["stage_wait_share"] = total > 0 ? (parallel - busy_sum / threads) / total : 0.0;
+  }
   state.counters["particles"] = n;
   state.counters["bonds_per_particle"] = static_cast<double>(w.bond_count()) / n;
   state.counters["contacts_per_particle"] = static_cast<double>(w.contact_count()) / n;

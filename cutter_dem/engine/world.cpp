@@ -102,14 +102,23 @@ void World::step() {
 #ifdef _OPENMP
     if (pending_cracks_.size() < static_cast<std::size_t>(omp_get_max_threads()))
       pending_cracks_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    if (times_.thread_busy.size() < static_cast<std::size_t>(omp_get_max_threads()))
+      times_.thread_busy.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
     {
       const Team team{omp_get_thread_num(), omp_get_num_threads()};
+      const auto f0 = clock::now();
       force_phase(team);
+      const auto f1 = clock::now();
 #pragma omp barrier
 #pragma omp master
       lap(1);
+      const auto m0 = clock::now();
       motion_phase(team);
+      const auto m1 = clock::now();
+      auto& busy = times_.thread_busy[static_cast<std::size_t>(team.id)];  // this thread's own element
+      busy[0] += std::chrono::duration<double>(f1 - f0).count();
+      busy[1] += std::chrono::duration<double>(m1 - m0).count();
     }
 #endif
   } else {

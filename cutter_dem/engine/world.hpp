@@ -67,6 +67,10 @@ struct StageTimes {
   static constexpr int count = 4;
   static constexpr std::array<const char*, count> names = {"neighbours", "forces", "integrate", "walls"};
   std::array<double, count> seconds{};
+  // Threaded steps only: each thread's busy seconds in the force and the motion phase ([k][0], [k][1]).
+  // The stage's wall time less a thread's busy time is what that thread waited at the barrier (or at
+  // the region's end), so the two say how much of a threaded step the imbalance costs.
+  std::vector<std::array<double, 2>> thread_busy;
 };
 
 class World {
