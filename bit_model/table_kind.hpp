@@ -13,8 +13,8 @@ namespace drillsim::bit {
 enum class TableKind { dem, synthetic };
 
 /// The DEM table bit and drill scenes read when a scene names none, relative to the source tree
-/// (app/scenes/bit_scene.cpp, default_bit_table; decision 106). Said by the synthetic warning.
-inline constexpr const char* kDefaultDemTable = "tables/carthage_scratch_fine.h5";
+/// (app/scenes/bit_scene.cpp, default_bit_table; decisions 106, 116). Said by the synthetic warning.
+inline constexpr const char* kDefaultDemTable = "tables/carthage_scratch_fine_side_flow.h5";
 
 /// A synthetic table's recipe starts with `kind: synthetic` (make_synthetic_table); any other
 /// recipe is a DEM sweep's.

@@ -10,7 +10,7 @@ deep cut (3 mm) and, for the grain size and seeds, the shallow one (1.5 mm). `re
 rows' mean the reference (seeds: no seed is finer than another).
 
 Reference cases: the 8.5 in bit (configs/scenes/bit_8in_carthage.yaml) as shipped, on the quickstart's table
-(tables/carthage_scratch_fine.h5), the quickstart (configs/scenes/quickstart.yaml),
+(tables/carthage_scratch_fine_side_flow.h5, decision 116), the quickstart (configs/scenes/quickstart.yaml),
 which drills with the VARD tool and again without it (compare_without_vard), so every quickstart row
 carries both, and the laboratory granite bit scene (configs/scenes/lab_bits_granite.yaml) at one of its points
 where the bit cuts (the 11-cutter 13 mm bit at 5,500 lbf and 120 rpm, BHP 0)."""
@@ -29,17 +29,22 @@ def qs_on(table, scene):
     return ["bit.table=tables/" + table, "bit.table_scene=configs/scenes/" + scene, "bit.model.interval=none"]
 
 
-# The shipped fine table's scratches re-inverted at another force axis (decision 108: no DEM run): the drill
+# The default table and its scene (decision 116: the fine scratches with the loose pile capped at the side-flow height).
+DEFAULT_TABLE = "carthage_scratch_fine_side_flow.h5"
+DEFAULT_TABLE_SCENE = "table_carthage_scratch_fine_side_flow.yaml"
+
+
+# The shipped default table's scratches re-inverted at another force axis (decision 108: no DEM run): the drill
 # scene's own table scene gives a copy of the shipped file the axis asked for.
 def fine_table_at(ctx, points):
     """Copies the shipped fine table under ctx["out"]/tables and returns the --set strings that make the quickstart
     read it re-inverted at `points` (a number or a preset name of grid.force.points)."""
     import os
     import shutil
-    rel = os.path.join(ctx["out"], "tables", "carthage_scratch_fine_{}.h5".format(points))
+    rel = os.path.join(ctx["out"], "tables", DEFAULT_TABLE.replace(".h5", "_{}.h5".format(points)))
     os.makedirs(os.path.join(ctx["root"], os.path.dirname(rel)), exist_ok=True)
-    shutil.copyfile(os.path.join(ctx["root"], "tables", "carthage_scratch_fine.h5"), os.path.join(ctx["root"], rel))
-    return ["bit.table=" + rel, "bit.table_scene=configs/scenes/table_carthage_scratch_fine.yaml",
+    shutil.copyfile(os.path.join(ctx["root"], "tables", DEFAULT_TABLE), os.path.join(ctx["root"], rel))
+    return ["bit.table=" + rel, "bit.table_scene=configs/scenes/" + DEFAULT_TABLE_SCENE,
             "bit.table_scene.output=" + rel,
             "bit.table_scene.grid.force={{from: 0.02 MN/m, to: 1 MN/m, points: {}, spacing: log}}".format(points)]
 
@@ -62,10 +67,14 @@ QS_TABLE_SOURCES = [
      "kept",
      qs_on("carthage_scratch.h5", "table_carthage_scratch.yaml"),
      qs_on("carthage_scratch_fine.h5", "table_carthage_scratch_fine.yaml")),
-    ("debris rule (pile kept vs flushed)",
+    ("debris rule (pile capped vs flushed)",
      "the quickstart on the fine table made with the loose debris above the surface flushed "
-     "(tables/carthage_scratch_fine_flushed.h5) against the default, which keeps it",
+     "(tables/carthage_scratch_fine_flushed.h5) against the default, which caps the pile at the side-flow height",
      qs_on("carthage_scratch_fine_flushed.h5", "table_carthage_scratch_fine_flushed.yaml"), None),
+    ("debris rule (pile capped vs kept)",
+     "the quickstart on the fine table made with the loose debris kept (tables/carthage_scratch_fine.h5, the default "
+     "before decision 116) against the default, which caps the pile at the side-flow height",
+     qs_on("carthage_scratch_fine.h5", "table_carthage_scratch_fine.yaml"), None),
 ]
 BIT_FIGS = ["rop_m_per_h", "tob_N_m", "mse_teale_Pa", "settled_rop_m_per_h"]
 LAB = "configs/scenes/lab_bits_granite.yaml"
@@ -132,7 +141,7 @@ STUDIES = [
         "figures": BIT_FIGS, "cost_keys": ["loaded_microseconds_per_point", "settled_milliseconds_per_point"],
         "note": "The process's wall time is mostly start-up and output; the bit model's own cost per operating point "
                 "is in the last two columns before the figures. On the fine scratch table (33 force points) the settled "
-                "ROP converges from K = 600 on (K = 150 is 12 % high); on the earlier 4-point table (carthage_coarse.h5) it moved by up to 25 % from K to "
+                "ROP converges from K = 600 on (K = 150 is 2 % high on the capped-pile default, 12 % on the kept-pile table); on the earlier 4-point table (carthage_coarse.h5) it moved by up to 25 % from K to "
                 "K without converging (the settled share's least-squares problem had several near-equal optima).",
     },
     {

@@ -7,7 +7,7 @@
 # cutter law, tables/synthetic_carthage.yaml) is for tests and for users who state a law:
 #   --set table=tables/synthetic_carthage.h5   (every output then says SYNTHETIC in its first line)
 scene: bit
-table: ../../tables/carthage_scratch_fine.h5   # the default: the DEM table from scratches, R_min 0.5 mm (0.02-1 MN/m, 1-3.5 m/s, 5-45 MPa)
+table: ../../tables/carthage_scratch_fine_side_flow.h5   # the default: the DEM table from scratches, R_min 0.5 mm, debris side_flow (0.02-1 MN/m, 1-3.5 m/s, 5-45 MPa)
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: 80 kN

@@ -4,7 +4,7 @@
 # are below it at every rpm and the gauge cutters above it past ~140 rpm, so the sweep runs with clamping
 # (`drillsim info` on this scene says how far).
 scene: bit
-table: ../../tables/carthage_scratch_fine.h5
+table: ../../tables/carthage_scratch_fine_side_flow.h5
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: 80 kN

@@ -4,7 +4,7 @@
 # far above the table's 1 MN/m, and 0 MPa is below its 5 MPa, so the sweep runs with clamping (counted and
 # warned per point range).
 scene: bit
-table: ../../tables/carthage_scratch_fine.h5
+table: ../../tables/carthage_scratch_fine_side_flow.h5
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: {from: 5 kN, to: 200 kN, points: 40}

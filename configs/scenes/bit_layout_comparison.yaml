@@ -2,7 +2,7 @@
 # imbalance), with WOB curves for each, on the shipped DEM table at the quickstart's point (80 kN,
 # 120 rpm, 30.3 MPa; see bit_8in_carthage.yaml).
 scene: bit
-table: ../../tables/carthage_scratch_fine.h5
+table: ../../tables/carthage_scratch_fine_side_flow.h5
 layouts:
   - ../bits/pdc_8.5in_6blade.yaml
   - ../bits/pdc_8.5in_generated.yaml

@@ -10,7 +10,7 @@ bit:
   kind: bit_model
   layout: ../bits/pdc_8.5in_6blade.yaml
   compare_layouts: [../bits/pdc_8.5in_5blade_16mm.yaml]
-  table: ../../tables/carthage_scratch_fine.h5
+  table: ../../tables/carthage_scratch_fine_side_flow.h5
   model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
   share: as_loaded
 vard: {frequency: 16 Hz, amplitude: 30 kN, ramp_time: 1 s}

@@ -1,6 +1,6 @@
 # The quickstart: Carthage limestone, the shipped DEM surrogate table made from frame-invariant
-# scratches of 0.5-3 mm at 5-45 MPa, R_min 0.5 mm (tables/carthage_scratch_fine.h5, decisions 103 and
-# 106; what part of its work reads the table below its shallowest scratch, the report says),
+# scratches of 0.5-3 mm at 5-45 MPa, R_min 0.5 mm, the loose pile capped at the 3D side-flow height
+# (tables/carthage_scratch_fine_side_flow.h5, decisions 103, 106, 115 and 116; what part of its work reads the table below its shallowest scratch, the report says),
 # the 8.5 in six-blade PDC bit on the 2500 m field string, drilling at 80 kN and 120 rpm under
 # the bottomhole pressure of its mud column (30.3 MPa), with an axial oscillation (VARD) tool at 16 Hz — and the same string
 # again without it.
@@ -14,8 +14,8 @@ drillstring: ../drillstrings/field_2500m.yaml
 bit:
   kind: bit_model
   layout: ../bits/pdc_8.5in_6blade.yaml
-  table: ../../tables/carthage_scratch_fine.h5
-  table_scene: table_carthage_scratch_fine.yaml
+  table: ../../tables/carthage_scratch_fine_side_flow.h5
+  table_scene: table_carthage_scratch_fine_side_flow.yaml
   model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
   # rings: coarse/default/fine give the same ROP, MSE and gain within 0.02 % here (the ODE dominates the cost).
   # The report's intervals (the table's standard error and the interpolation difference, 6 more drill runs,

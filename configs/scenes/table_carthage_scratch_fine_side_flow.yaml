@@ -23,7 +23,7 @@ cut:
 grid:
   depth: [0.5 mm, 1 mm, 1.5 mm, 3 mm]                 # the scratches
   force: {from: 0.02 MN/m, to: 1 MN/m, points: default, spacing: log}  # the thrust axis: coarse 9, default 33, fine 129 log points
-                                      # (no DEM run; on the quickstart 9 are 3–9 % and 33 within 0.5 % of 129: decisions 112, 114)
+                                      # (no DEM run; on the quickstart on this table 9 are 2–7 % and 33 0.4–3 % from 129: decisions 112, 114)
   speed: [1 m/s, 3.5 m/s]
   bhp: [5 MPa, 15 MPa, 30 MPa, 45 MPa]
 realisations: 2

@@ -109,16 +109,18 @@ TEST(DrillScene, QuickstartKeepsItsFiguresWithAndWithoutTheTool) {
   auto expect_within = [&](const char* key, double pinned, double relative) {
     EXPECT_NEAR(summary.number(key), pinned, relative * std::abs(pinned)) << key;
   };
-  // Pinned on the shipped fine table made from scratches (tables/carthage_scratch_fine.h5, R_min 0.5 mm,
-  // decision 106: the quickstart's cutters read its measured scratches, none below the shallowest; inverted
-  // at 33 log forces, decision 112 — at 9 they were 46.23884 / 49.09080 m/h). The figures of the earlier
-  // tables: carthage_scratch.h5 (R_min 1 mm, rule `extend`, 9 forces) ROP 7.5648 / 2.5922 m/h,
-  // carthage_coarse.h5 (local damping) 0.7206 / 0.4310 m/h.
-  expect_within("mean_rop_m_per_h", 42.16200, 1e-2);
-  expect_within("wob_mean_N", 80056.49, 2e-4);
-  expect_within("wob_amplitude_N", 21009.47, 1.6e-2);
-  expect_within("vard_transmissibility", 0.700316, 1.6e-2);
-  expect_within("stick_slip_severity", 0.3968541, 1.9e-2);
-  expect_within("without_vard_mean_rop_m_per_h", 47.58200, 2e-4);
+  // Pinned on the shipped fine table made from scratches with the loose pile capped at the 3D side-flow
+  // height (tables/carthage_scratch_fine_side_flow.h5, R_min 0.5 mm, decisions 106, 115, 116: the quickstart's
+  // cutters read its measured scratches, none below the shallowest; 33 log forces, decision 112). On the same
+  // scratches with the pile kept (tables/carthage_scratch_fine.h5, the default before decision 116) the figures
+  // were 42.16200 / 47.58200 m/h, WOB amplitude 21009.47 N, transmissibility 0.700316, stick-slip 0.3968541; on
+  // carthage_scratch.h5 (R_min 1 mm, rule `extend`, 9 forces) 7.5648 / 2.5922 m/h, carthage_coarse.h5 (local
+  // damping) 0.7206 / 0.4310 m/h.
+  expect_within("mean_rop_m_per_h", 54.15758, 1e-2);
+  expect_within("wob_mean_N", 79959.32, 2e-4);
+  expect_within("wob_amplitude_N", 20792.66, 1.6e-2);
+  expect_within("vard_transmissibility", 0.693089, 1.6e-2);
+  expect_within("stick_slip_severity", 0.1740996, 1.9e-2);
+  expect_within("without_vard_mean_rop_m_per_h", 49.26813, 2e-4);
   expect_within("without_vard_wob_mean_N", 80000.0, 2e-4);
 }

@@ -51,7 +51,7 @@ TEST(SceneInfo, BitSceneWhoseRangeLiesInsideTheDemTableIsCovered) {
   const fs::path scene = scene_without_table(scratch("covered"));
   const auto r = run_drillsim("info " + scene.string() + " --set operating.rpm=240");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "carthage_scratch_fine.h5")) << r.output;  // the default table is the DEM's
+  EXPECT_TRUE(contains(r.output, "carthage_scratch_fine_side_flow.h5")) << r.output;  // the default table is the DEM's
   EXPECT_TRUE(contains(r.output, "table kind: dem")) << r.output;
   for (const char* axis : {"force per width", "cutter speed", "BHP  "})
     EXPECT_TRUE(contains(line_with(r.output, axis), ": inside")) << axis << "\n" << r.output;
@@ -78,7 +78,7 @@ TEST(SceneInfo, DrillSceneReportsWhatItsResponseSurfaceAsksOfTheTable) {
   const auto r = run_drillsim("info " + kScenes + "quickstart.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "the response surface (41 WOB x 30 rpm points at the BHP)")) << r.output;
-  EXPECT_TRUE(contains(r.output, "carthage_scratch_fine.h5")) << r.output;
+  EXPECT_TRUE(contains(r.output, "carthage_scratch_fine_side_flow.h5")) << r.output;
   // 12-300 rpm against a table of 1-3.5 m/s: the near-axis rings below (read at 1 m/s, counted).
   const std::string speed = line_with(r.output, "cutter speed");
   EXPECT_TRUE(contains(speed, "BELOW by")) << r.output;
@@ -102,7 +102,7 @@ TEST(OneAnswerPerQuestion, BitSceneWithoutATableRunsOnTheDemTable) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto s = summary_of(d / "out");
   EXPECT_EQ(s.at("table_kind"), "dem");
-  EXPECT_TRUE(contains(s.at("table").get<std::string>(), "carthage_scratch_fine.h5")) << s.at("table");
+  EXPECT_TRUE(contains(s.at("table").get<std::string>(), "carthage_scratch_fine_side_flow.h5")) << s.at("table");
   EXPECT_FALSE(contains(r.output, "SYNTHETIC")) << r.output;
 }
 
