@@ -179,11 +179,11 @@ CutSetup read_cut_setup(const Config& root, const CutReadOptions& options) {
   s.cleaning_fraction = ld.number("cleaning_fraction", 0.0, Bounds::fraction());
   s.debris = debris_rule_from(
       ld.string("debris", debris_rule_name(s.debris), {"keep", "junk_slot", "above_surface", "side_flow"}));
-  if (ld.has("side_flow")) {
+  if (ld.has("side_flow") && s.debris != DebrisRule::side_flow)
+    ld.fail("side_flow", "loading.side_flow sets the side_flow debris rule's cap; this cut's loading.debris is " +
+                             std::string(debris_rule_name(s.debris)) + " (give loading.debris: side_flow, or remove it)");
+  if (s.debris == DebrisRule::side_flow) {  // read even when absent, so that the resolved scene shows the cap's inputs
     const Config sf = ld.child_or_empty("side_flow");
-    if (s.debris != DebrisRule::side_flow)
-      ld.fail("side_flow", "loading.side_flow sets the side_flow debris rule's cap; this cut's loading.debris is " +
-                               std::string(debris_rule_name(s.debris)) + " (give loading.debris: side_flow, or remove it)");
     s.side_flow.cutter_width = sf.quantity("cutter_width", Quantity::Length, s.side_flow.cutter_width, Bounds::positive());
     s.side_flow.repose_angle =
         sf.quantity("repose_angle", Quantity::Angle, s.side_flow.repose_angle, Bounds{0.0, 1.5707963267948966, true, true});
