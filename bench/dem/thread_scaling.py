@@ -89,11 +89,12 @@ def main():
           "two threads {:.3f} s = serial {:.3f} + ideal {:.3f} + inflation {:.3f} + imbalance {:.3f} s".format(
               len(rows), med["speedup"], med["t1"], med["parallel1_share"], med["t2"], med["serial2"], med["ideal"],
               med["inflation"], med["imbalance"]))
-    # What the speed-up would be with each loss taken away alone (the others kept).
-    for loss in ("serial2", "inflation", "imbalance"):
-        t = med["t2"] - (med[loss] if loss != "serial2" else med["serial2"] - med["serial1"] / 2.0)
-        print("  without the {}: {:.3f}x".format({"serial2": "serial part (run on two threads too)"}.get(loss, loss),
-                                                 med["t1"] / t))
+    # What the speed-up would be with each loss taken away alone (the others kept): the serial stages split
+    # over two threads too, no inflation, no imbalance.
+    saved = {"serial part (run on two threads too)": med["serial2"] - med["serial1"] / 2.0,
+             "inflation": med["inflation"], "imbalance": med["imbalance"]}
+    for name, seconds in saved.items():
+        print("  without the {}: {:.3f}x".format(name, med["t1"] / (med["t2"] - seconds)))
     if args.bonded:
         bonded(args)
     return 0

@@ -37,8 +37,8 @@ DEFAULT_TABLE_SCENE = "table_carthage_scratch_fine_side_flow.yaml"
 # The shipped default table's scratches re-inverted at another force axis (decision 108: no DEM run): the drill
 # scene's own table scene gives a copy of the shipped file the axis asked for.
 def fine_table_at(ctx, points):
-    """Copies the shipped fine table under ctx["out"]/tables and returns the --set strings that make the quickstart
-    read it re-inverted at `points` (a number or a preset name of grid.force.points)."""
+    """Copies the shipped default table under ctx["out"]/tables and returns the --set strings that make the
+    quickstart read it re-inverted at `points` (a number or a preset name of grid.force.points)."""
     import os
     import shutil
     rel = os.path.join(ctx["out"], "tables", DEFAULT_TABLE.replace(".h5", "_{}.h5".format(points)))
