@@ -112,6 +112,7 @@ void print_drill_report(const DrillReport& r) {
                        *r.imbalance_fraction > 0.05 ? " — whirl tendency" : " (balanced)");
   }
   if (r.uncovered_rings && *r.uncovered_rings > 0) out += fmt::format("  uncovered rings: {} — a core is left\n", *r.uncovered_rings);
+  out += r.table_comparison;
   if (!r.notes.empty()) {
     out += "plausibility (with VARD where it runs; the bit model at the nominal point for depths):\n";
     for (const auto& n : r.notes) out += "  " + n + "\n";

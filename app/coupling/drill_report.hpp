@@ -39,6 +39,8 @@ struct DrillReport {
     std::string how;                                            // one line: how they were made
   };
   std::optional<Intervals> intervals;
+  // The same run on other tables (`bit.compare_tables`, table_comparison.hpp): its block, printed as it is.
+  std::string table_comparison;
 };
 
 /// Verdicts in words, with the thresholds they use (docs/tutorial.md explains them).

@@ -15,6 +15,7 @@
 #include "app/coupling/dem_check.hpp"
 #include "app/coupling/drill_report.hpp"
 #include "app/coupling/layout_comparison.hpp"
+#include "app/coupling/table_comparison.hpp"
 #include "app/mpi_session.hpp"
 #include "app/scenes/scene_factories.hpp"
 #include "bit_model/bit_notes.hpp"
@@ -72,6 +73,9 @@ class DrillScene : public Scene {
     if (compare_) s += ", and again without the VARD tool";
     if (spec_ && !spec_->compare_layouts.empty()) {
       s += fmt::format(", and the same for {} more layout(s)", spec_->compare_layouts.size());
+    }
+    if (spec_ && !spec_->compare_tables.empty()) {
+      s += fmt::format(", and the same on {} more table(s)", spec_->compare_tables.size());
     }
     if (dem_check_) s += fmt::format(", DEM check of {} cutter(s)", dem_check_->cutters.size());
     if (bm_ && synthetic()) s = "[SYNTHETIC table: a stated cutter law, not DEM] " + s;
@@ -243,6 +247,12 @@ class DrillScene : public Scene {
       for (const auto& w : notes.warnings) inform("warning: " + w, true);
     }
     if (bm_ && spec_->settings.interval.enabled) report.intervals = drill_intervals(fig, report.without_tool, summary);
+    if (bm_ && !spec_->compare_tables.empty()) {
+      const TableComparison tc = compare_tables(*spec_, setup_, op_, fig, report.without_tool);
+      summarise_table_comparison(summary, tc);
+      report.table_comparison = table_comparison_text(tc, fig, report.without_tool);
+      if (const auto w = table_comparison_warning(tc)) inform("warning: " + *w, true);
+    }
     print_drill_report(report);
     if (spec_ && !spec_->compare_layouts.empty()) {
       const auto t0 = std::chrono::steady_clock::now();

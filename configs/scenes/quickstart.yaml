@@ -16,6 +16,11 @@ bit:
   layout: ../bits/pdc_8.5in_6blade.yaml
   table: ../../tables/carthage_scratch_fine_side_flow.h5
   table_scene: table_carthage_scratch_fine_side_flow.yaml
+  # The same run on the two other shipped fine tables, made from the same scratches under the debris
+  # rule's two bounds (decisions 107, 115-117): the report prints how far the rule moves ROP and the gain.
+  compare_tables:
+    - {label: debris kept (2D pile), table: ../../tables/carthage_scratch_fine.h5}
+    - {label: debris flushed, table: ../../tables/carthage_scratch_fine_flushed.h5}
   model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
   # rings: coarse/default/fine give the same ROP, MSE and gain within 0.02 % here (the ODE dominates the cost).
   # The report's intervals (the table's standard error and the interpolation difference, 6 more drill runs,

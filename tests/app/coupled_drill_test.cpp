@@ -4,6 +4,7 @@
 // table is bad input before any work.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -205,4 +206,60 @@ TEST(CoupledDrill, ComparedLayoutsGiveTheFiguresOfTheirOwnRuns) {
   }
   EXPECT_NEAR(s.at("layout_2_without_vard_mean_rop_m_per_h").get<double>(),
               a.at("without_vard_mean_rop_m_per_h").get<double>(), 1e-9 * a.at("without_vard_mean_rop_m_per_h").get<double>());
+}
+
+// Tables compared in the same string (`bit.compare_tables`, decision 117): each compared table's
+// figures are those of the same scene run on that table alone; the ranges hold the scene's own
+// figures and every compared one's; the gain's "changes side" flag and warning follow the gains.
+TEST(CoupledDrill, ComparedTablesGiveTheFiguresOfTheirOwnRunsAndTheirRange) {
+  const fs::path d = scratch("compared_tables");
+  const std::string sets = " --quiet --no-plots --set time.duration=4s --set time.steady_after=2s --set bit.model.interval=none";
+  const auto both = run_drillsim("run " + kConfigs + "quickstart.yaml --out " + (d / "both").string() + sets);
+  ASSERT_EQ(both.exit_code, 0) << both.output;
+  EXPECT_NE(both.output.find("tables made under other stated choices"), std::string::npos) << both.output;
+  const auto s = summary_of(d / "both");
+  ASSERT_EQ(s.at("compared_tables").get<int>(), 2);
+  EXPECT_EQ(s.at("compared_table_1_label").get<std::string>(), "debris kept (2D pile)");
+  const std::string kept = std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch_fine.h5";
+  const auto alone = run_drillsim("run " + kConfigs + "quickstart.yaml --out " + (d / "alone").string() + sets +
+                                  " --set bit.table=" + kept + " --set bit.table_scene=" + kConfigs +
+                                  "table_carthage_scratch_fine.yaml --set bit.compare_tables=[]");
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  const auto a = summary_of(d / "alone");
+  EXPECT_FALSE(a.at("ran_dem_table_sweep").get<bool>());  // the shipped table is current: reused
+  EXPECT_FALSE(a.contains("compared_tables"));
+  for (const char* key : {"mean_rop_m_per_h", "tob_mean_N_m", "without_vard_mean_rop_m_per_h", "vard_rop_gain"}) {
+    const double x = s.at(std::string("compared_table_1_") + key).get<double>(), y = a.at(key).get<double>();
+    EXPECT_NEAR(x, y, 1e-9 * std::abs(y)) << key;
+  }
+  // The ranges span the scene's own figure and the compared ones, and nothing wider.
+  for (const std::string key : {"mean_rop_m_per_h", "without_vard_mean_rop_m_per_h", "vard_rop_gain"}) {
+    std::vector<double> v{s.at(key).get<double>()};
+    for (int k = 1; k <= 2; ++k) v.push_back(s.at("compared_table_" + std::to_string(k) + "_" + key).get<double>());
+    EXPECT_DOUBLE_EQ(s.at(key + "_tables_low").get<double>(), *std::min_element(v.begin(), v.end())) << key;
+    EXPECT_DOUBLE_EQ(s.at(key + "_tables_high").get<double>(), *std::max_element(v.begin(), v.end())) << key;
+  }
+  const bool sides = s.at("vard_rop_gain_tables_low").get<double>() < 1.0 && s.at("vard_rop_gain_tables_high").get<double>() > 1.0;
+  EXPECT_EQ(s.at("vard_rop_gain_changes_side_across_tables").get<bool>(), sides);
+  bool warned = false;
+  for (const auto& w : s.at("warnings")) warned = warned || w.get<std::string>().find("modelling choice") != std::string::npos;
+  EXPECT_EQ(warned, sides);
+}
+
+// A compared table is checked before any work: it must exist, differ from the scene's own and have a
+// unique label.
+TEST(CoupledDrill, ComparedTablesThatAreMissingRepeatedOrTheScenesOwnAreBadInput) {
+  const std::string tables = std::string(DRILLSIM_SOURCE_DIR) + "/tables/";
+  const std::string own = tables + "carthage_scratch_fine_side_flow.h5", kept = tables + "carthage_scratch_fine.h5";
+  const auto missing = run_drillsim("validate " + kConfigs + "quickstart.yaml --set 'bit.compare_tables=[{label: x, table: " +
+                                    tables + "no_such.h5}]'");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("bit.compare_tables"), std::string::npos) << missing.output;
+  const auto same = run_drillsim("validate " + kConfigs + "quickstart.yaml --set 'bit.compare_tables=[{label: x, table: " + own + "}]'");
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_NE(same.output.find("scene's own table"), std::string::npos) << same.output;
+  const auto twice = run_drillsim("validate " + kConfigs + "quickstart.yaml --set 'bit.compare_tables=[{label: x, table: " + kept +
+                                  "}, {label: x, table: " + kept + "}]'");
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("names two compared tables"), std::string::npos) << twice.output;
 }
