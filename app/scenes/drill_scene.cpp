@@ -15,6 +15,7 @@
 #include "app/coupling/dem_check.hpp"
 #include "app/coupling/drill_report.hpp"
 #include "app/coupling/layout_comparison.hpp"
+#include "app/coupling/swing_coverage.hpp"
 #include "app/coupling/table_comparison.hpp"
 #include "app/mpi_session.hpp"
 #include "app/scenes/scene_factories.hpp"
@@ -245,6 +246,13 @@ class DrillScene : public Scene {
       const bit::BitNotes notes = bit::notes_for_point(*bm_->model, op, st, st.counts, pf, spec_->rock, summary);
       report.notes = notes.lines;
       for (const auto& w : notes.warnings) inform("warning: " + w, true);
+      // The tool's WOB swing: what its trough and peak read of a table made from scratches.
+      if (setup_.vard.active && setup_.vard.amplitude > 0) {
+        if (const auto sc = swing_coverage(*bm_, op, fig)) {
+          summarise_swing_coverage(summary, *sc);
+          if (const auto w = swing_coverage_warning(*sc)) inform("warning: " + *w, true);
+        }
+      }
     }
     if (bm_ && spec_->settings.interval.enabled) report.intervals = drill_intervals(fig, report.without_tool, summary);
     if (bm_ && !spec_->compare_tables.empty()) {

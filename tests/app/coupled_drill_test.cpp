@@ -263,3 +263,38 @@ TEST(CoupledDrill, ComparedTablesThatAreMissingRepeatedOrTheScenesOwnAreBadInput
   EXPECT_EQ(twice.exit_code, 2) << twice.output;
   EXPECT_NE(twice.output.find("names two compared tables"), std::string::npos) << twice.output;
 }
+
+// The tool's WOB swing read against a table made from scratches (decision 118): the trough and peak
+// are the steady window's mean ∓ half its peak-to-peak, and what they read of the table's ends is what
+// the same scene reads at the nominal point when its WOB is the trough (or the peak) itself.
+TEST(CoupledDrill, TheSwingsTroughAndPeakReadTheTableAsTheSameWobWouldAtTheNominalPoint) {
+  const fs::path d = scratch("swing");
+  const std::string sets = " --quiet --no-plots --set time.duration=4s --set time.steady_after=2s"
+                           " --set bit.model.interval=none --set bit.compare_tables=[] --set compare_without_vard=false";
+  const auto swing = run_drillsim("run " + kConfigs + "quickstart.yaml --out " + (d / "swing").string() + sets);
+  ASSERT_EQ(swing.exit_code, 0) << swing.output;
+  const auto s = summary_of(d / "swing");
+  const double mean = s.at("wob_mean_N").get<double>(), p2p = s.at("wob_peak_to_peak_N").get<double>();
+  ASSERT_GT(p2p, 1e3);  // the tool swings the WOB
+  EXPECT_NEAR(s.at("wob_swing_trough_N").get<double>(), mean - 0.5 * p2p, 1e-6 * mean);
+  EXPECT_NEAR(s.at("wob_swing_peak_N").get<double>(), mean + 0.5 * p2p, 1e-6 * mean);
+  for (const char* end : {"trough", "peak"}) {
+    const double wob = s.at(std::string("wob_swing_") + end + "_N").get<double>();
+    const fs::path o = d / end;
+    const auto at = run_drillsim("run " + kConfigs + "quickstart.yaml --out " + o.string() + sets +
+                                 " --set vard.amplitude=0kN --set operation.wob=" + std::to_string(wob) + "N");
+    ASSERT_EQ(at.exit_code, 0) << at.output;
+    const auto a = summary_of(o);
+    EXPECT_FALSE(a.contains("wob_swing_trough_N")) << "no swing without the tool's amplitude";
+    const std::string key = std::string(end) == "trough" ? "below_shallowest_scratch" : "above_deepest_scratch";
+    const std::string suffix = std::string(end) == "trough" ? "_at_wob_trough" : "_at_wob_peak";
+    EXPECT_EQ(s.at("table_" + key + "_queries" + suffix).get<int>(), a.at("table_" + key + "_queries").get<int>()) << end;
+    EXPECT_NEAR(s.at("table_" + key + "_work_fraction" + suffix).get<double>(),
+                a.at("table_" + key + "_work_fraction").get<double>(), 1e-9)
+        << end;
+  }
+  bool warned = false;
+  for (const auto& w : s.at("warnings")) warned = warned || w.get<std::string>().find("table ends in the swing") != std::string::npos;
+  EXPECT_EQ(warned, s.at("table_below_shallowest_scratch_queries_at_wob_trough").get<int>() > 0 ||
+                        s.at("table_above_deepest_scratch_queries_at_wob_peak").get<int>() > 0);
+}
