@@ -96,7 +96,9 @@ BitModelBitSpec read_bit_model_bit(const Config& bit, double nominal_wob, double
       c.ref = spec.tables.front();  // the same back rake and pinned axes as the scene's table
       c.ref.file = t.path("table", true);
       c.ref.where = t.where("table");
-      if (same_file(c.ref.file, spec.tables.front().file)) t.fail("table", "is the scene's own table");
+      if (same_file(c.ref.file, spec.tables.front().file))
+        t.fail("table", "is the scene's own table (a scene whose 'bit.table' is set to a compared one needs "
+                        "'bit.compare_tables' set too, e.g. to [])");
       spec.compare_tables.push_back(std::move(c));
     }
   }

@@ -33,7 +33,8 @@ BIT_DEM = ["table=tables/carthage_coarse.h5"]
 BIT_BASE = ["operating.wob=60 kN", "operating.bhp=20 MPa"]
 BIT_SYN = ["table=tables/synthetic_carthage.h5"] + BIT_BASE
 QS = "configs/scenes/quickstart.yaml"
-SHORT = ["time.duration=3s", "time.steady_after=1s", "bit.model.interval=none", "compare_without_vard=false"]
+SHORT = ["time.duration=3s", "time.steady_after=1s", "bit.model.interval=none", "bit.compare_tables=[]",
+         "compare_without_vard=false"]
 FIELD = "configs/scenes/drill_field_2500m.yaml"
 DEM = "bench/fidelity/extremes_cut.yaml"
 TINY_TABLE = "tests/app/data/table_tiny.yaml"

@@ -20,13 +20,14 @@ QS = "configs/scenes/quickstart.yaml"
 # The bit scene as shipped: the quickstart's question (80 kN, 120 rpm, 30.3 MPa) on the table the quickstart
 # reads. Intervals off so that the cost is the knob's own.
 BIT_FIXED = ["model.interval=none"]
-QS_FIXED = ["bit.model.interval=none"]
+QS_FIXED = ["bit.model.interval=none", "bit.compare_tables=[]"]
 # The error budget's table sources: the quickstart on another shipped table against the quickstart on a
 # reference (None: the scene as shipped), each table named with its table scene so that the recipe matches.
 # Each entry: (source name, how, sets of the compared run, sets of the reference run or None); a set list may
 # be a function of the repository's root that makes the file its run reads and returns the sets.
 def qs_on(table, scene):
-    return ["bit.table=tables/" + table, "bit.table_scene=configs/scenes/" + scene, "bit.model.interval=none"]
+    return ["bit.table=tables/" + table, "bit.table_scene=configs/scenes/" + scene, "bit.model.interval=none",
+            "bit.compare_tables=[]"]
 
 
 # The default table and its scene (decision 116: the fine scratches with the loose pile capped at the side-flow height).
@@ -54,14 +55,15 @@ FINE_GRID_POINTS = 129
 
 
 def fine_grid_sets(root):
-    return fine_table_at({"root": root, "out": "runs/fidelity"}, FINE_GRID_POINTS) + ["bit.model.interval=none"]
+    return fine_table_at({"root": root, "out": "runs/fidelity"}, FINE_GRID_POINTS) + ["bit.model.interval=none",
+                                                                                      "bit.compare_tables=[]"]
 
 
 QS_TABLE_SOURCES = [
     ("table grid (the DEM table, 33 vs {} force points)".format(FINE_GRID_POINTS),
      "the quickstart on the shipped fine table (33 log force points) against the same scratches re-inverted at "
      "{} (decision 108; no DEM run)".format(FINE_GRID_POINTS),
-     ["bit.model.interval=none"], fine_grid_sets),
+     ["bit.model.interval=none", "bit.compare_tables=[]"], fine_grid_sets),
     ("DEM grain size (R_min 1 vs 0.5 mm)",
      "the quickstart on the R_min 1 mm table (tables/carthage_scratch.h5) against the 0.5 mm one, both with the pile "
      "kept",
