@@ -116,6 +116,32 @@ std::vector<TableRef> read_table_refs(const Config& root, bool must_exist, std::
   return refs;
 }
 
+std::vector<ComparedTable> read_compared_tables(const Config& root, const std::vector<TableRef>& own) {
+  std::vector<ComparedTable> out;
+  if (!root.has("compare_tables")) return out;
+  if (own.size() != 1)
+    root.fail("compare_tables", "compares the scene's one table with others, and this scene reads several ('tables')");
+  const auto same_file = [](const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code ea, eb;
+    return std::filesystem::weakly_canonical(a, ea) == std::filesystem::weakly_canonical(b, eb);
+  };
+  for (const Config& t : root.map_list("compare_tables")) {
+    ComparedTable c;
+    c.label = t.string("label");
+    if (c.label.empty()) t.fail("label", "is empty: say which modelling choice the table was made under");
+    for (const ComparedTable& o : out)
+      if (o.label == c.label) t.fail("label", fmt::format("'{}' names two compared tables", c.label));
+    c.ref = own.front();
+    c.ref.file = t.path("table", true);
+    c.ref.where = t.where("table");
+    if (same_file(c.ref.file, own.front().file))
+      t.fail("table", "is the scene's own table (a scene whose table is set to a compared one needs "
+                      "'compare_tables' set too, e.g. to [])");
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 std::vector<TableSpec> load_table_specs(const std::vector<TableRef>& refs, InterpolationOptions pin_options) {
   std::vector<TableSpec> specs;
   for (const TableRef& r : refs) specs.push_back({load_table(r, pin_options), r.back_rake});

@@ -51,6 +51,17 @@ std::vector<TableSpec> load_table_specs(const std::vector<TableRef>& refs, Inter
 /// Both at once: every table read and checked now.
 std::vector<TableSpec> read_table_specs(const Config& root, InterpolationOptions pin_options,
                                         std::optional<std::string> default_table = std::nullopt);
+/// One entry of `compare_tables` (bit and drill scenes, decision 117): a table made under another stated
+/// modelling choice — the label says which, e.g. "debris kept" — evaluated at the scene's point beside
+/// the scene's own table, so that the report shows how far that choice moves the figures.
+struct ComparedTable {
+  std::string label;
+  TableRef ref;  // the same back rake and pins as the scene's own table
+};
+/// `compare_tables: [{label, table}, ...]` of `root`, against the scene's own tables `own` (one table
+/// only). Checked now: the file exists, is not the scene's own, and the label is set and unique.
+std::vector<ComparedTable> read_compared_tables(const Config& root, const std::vector<TableRef>& own);
+
 /// The rock's strength for the plausibility figures (`rock: {ucs: 100 MPa, friction_angle: 30 deg}`;
 /// an empty map: no UCS, those figures are n/a).
 RockStrength read_rock_strength(const Config& rock);

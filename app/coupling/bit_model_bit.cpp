@@ -84,24 +84,7 @@ BitModelBitSpec read_bit_model_bit(const Config& bit, double nominal_wob, double
       }
     }
   }
-  if (bit.has("compare_tables")) {
-    if (spec.tables.size() != 1)
-      bit.fail("compare_tables", "compares the scene's one table with others, and this scene reads several ('tables')");
-    for (const Config& t : bit.map_list("compare_tables")) {
-      ComparedTable c;
-      c.label = t.string("label");
-      if (c.label.empty()) t.fail("label", "is empty: say which modelling choice the table was made under");
-      for (const ComparedTable& o : spec.compare_tables)
-        if (o.label == c.label) t.fail("label", fmt::format("'{}' names two compared tables", c.label));
-      c.ref = spec.tables.front();  // the same back rake and pinned axes as the scene's table
-      c.ref.file = t.path("table", true);
-      c.ref.where = t.where("table");
-      if (same_file(c.ref.file, spec.tables.front().file))
-        t.fail("table", "is the scene's own table (a scene whose 'bit.table' is set to a compared one needs "
-                        "'bit.compare_tables' set too, e.g. to [])");
-      spec.compare_tables.push_back(std::move(c));
-    }
-  }
+  spec.compare_tables = bit::read_compared_tables(bit, spec.tables);
   spec.settled_share = bit.string("share", "as_loaded", {"as_loaded", "settled"}) == "settled";
   spec.rock = bit::read_rock_strength(bit.child_or_empty("rock"));
 
@@ -120,7 +103,7 @@ BitModelBitSpec read_bit_model_bit(const Config& bit, double nominal_wob, double
     pin.scheme = spec.settings.options.scheme;
     (void)bit::load_table_specs(spec.tables, pin);
   }
-  for (const ComparedTable& c : spec.compare_tables) {  // compared tables are never made here: read them now
+  for (const bit::ComparedTable& c : spec.compare_tables) {  // compared tables are never made here: read them now
     InterpolationOptions pin;
     pin.scheme = spec.settings.options.scheme;
     (void)bit::load_table_specs({c.ref}, pin);

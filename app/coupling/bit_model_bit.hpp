@@ -36,21 +36,13 @@
 
 namespace drillsim::app {
 
-/// One entry of `bit.compare_tables`: a table made under another stated modelling choice (the label
-/// says which, e.g. "debris kept"), drilled by the same string as the scene's own table, so that the
-/// report shows how far that choice moves the figures (table_comparison.hpp).
-struct ComparedTable {
-  std::string label;
-  bit::TableRef ref;
-};
-
 /// Everything the scene says about its bit-model bit, tables not yet read.
 struct BitModelBitSpec {
   bit::ModelSettings settings;
   std::vector<bit::TableRef> tables;
   bit::BitLayout layout;
   std::vector<bit::BitLayout> compare_layouts;  // `compare_layouts`: more layouts drilled by the same string
-  std::vector<ComparedTable> compare_tables;    // `compare_tables`: more tables drilled by the same string
+  std::vector<bit::ComparedTable> compare_tables;  // `compare_tables`: more tables drilled by the same string
   bool settled_share = false;
   bit::ResponseGridSpec grid;                   // the response surface's WOB × rpm grid at the BHP
   double nominal_wob = 0, nominal_rpm = 0, bhp = 0;  // N, rev/min, Pa: the share is taken here

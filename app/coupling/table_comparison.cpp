@@ -12,7 +12,7 @@
 namespace drillsim::app {
 namespace ds = drillstring;
 
-BitModelBitSpec compared_table_spec(const BitModelBitSpec& spec, const ComparedTable& c) {
+BitModelBitSpec compared_table_spec(const BitModelBitSpec& spec, const bit::ComparedTable& c) {
   BitModelBitSpec v = spec;
   v.tables = {c.ref};
   v.table_plan.reset();
@@ -48,7 +48,7 @@ TableComparison compare_tables(const BitModelBitSpec& spec, const ds::DrillSetup
   const double g0 = vard_gain(own, own_without);
   if (std::isfinite(g0)) out.gain = TableRange{g0, g0};
   bool above = std::isfinite(g0) && g0 > 1.0, below = std::isfinite(g0) && g0 < 1.0;
-  for (const ComparedTable& c : spec.compare_tables) {
+  for (const bit::ComparedTable& c : spec.compare_tables) {
     const LayoutFigures l = drill_layout(compared_table_spec(spec, c), setup, op, own_without.has_value(), false);
     out.tables.push_back({c.label, c.ref.file.string(), l.with_tool, l.without_tool});
     widen(out.rop, l.with_tool.mean_rop);

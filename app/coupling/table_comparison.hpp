@@ -37,7 +37,7 @@ struct TableComparison {
 };
 
 /// The scene's spec with its table replaced by a compared one (no table scene, nothing compared).
-BitModelBitSpec compared_table_spec(const BitModelBitSpec& spec, const ComparedTable& c);
+BitModelBitSpec compared_table_spec(const BitModelBitSpec& spec, const bit::ComparedTable& c);
 
 /// Drills every table of `spec.compare_tables` (with, and when `compare_without_vard` without, the tool)
 /// and takes the ranges with the scene's own figures `own` / `own_without`.

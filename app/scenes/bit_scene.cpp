@@ -41,6 +41,7 @@ class BitScene : public Scene {
   RockStrength rock;
   std::string lab_rop_rock;  // `lab_rop: {rock: ...}`: also write lab_rop.csv (lab_rop_output.hpp)
   TableKind kind = TableKind::dem;  // synthetic when any table is (table_kind.hpp): said first everywhere
+  std::vector<ComparedTable> compared;  // `compare_tables` (decision 117): the nominal point on each
 
   std::string describe() const override {
     return fmt::format("bit model{}: {} layout(s) x {} operating point(s), K = {} rings, {} table(s)",
@@ -69,6 +70,8 @@ class BitScene : public Scene {
     }
     return out;
   }
+
+  std::string compared_tables_block(const BitModel& m0, const PointReport& np, Summary& summary) const;
 
   void run(const RunContext& ctx, Summary& summary) override {
     // A synthetic table says so before anything else: the first warning, the report's first line.
@@ -191,6 +194,7 @@ class BitScene : public Scene {
         if (cuts) out += fmt::format("  MSE (Teale): {}\n", ratio_text(st.mse_teale, 1e6, "{:.4g} MPa", "no rock removed"));
       }
       for (const auto& l : notes.lines) out += "  " + l + "\n";
+      if (!compared.empty()) out += compared_tables_block(m0, np, summary);
       if (iv)
         out += fmt::format("  [intervals: the table's standard error x{:g} (slow and fast corners){}{}]\n",
                            settings.interval.spread_k,
@@ -242,6 +246,45 @@ class BitScene : public Scene {
   }
 };
 
+// The nominal point (the first layout's first point, as loaded) on each compared table (decision 117):
+// its ROP, TOB and Teale MSE, the range over the scene's table and these, as keys and as a report block.
+std::string BitScene::compared_tables_block(const BitModel& m0, const PointReport& np, Summary& summary) const {
+  constexpr double mh = 3600.0;
+  InterpolationOptions pin;
+  pin.scheme = settings.options.scheme;
+  const auto finite_or_nan = [](double v) { return std::isfinite(v) ? v : std::nan(""); };
+  double rop_lo = np.loaded.rop, rop_hi = np.loaded.rop, mse_lo = np.loaded.mse_teale, mse_hi = np.loaded.mse_teale;
+  std::string out = "  the same point on tables made under other stated choices (compare_tables):\n";
+  const auto line = [&](const std::string& label, const BitState& st) {
+    out += fmt::format("    {:<28} ROP {:>8.2f} m/h, torque {:>6.3g} kN m, MSE (Teale) {}\n", label, st.rop * mh,
+                       st.tob / 1e3, ratio_text(st.mse_teale, 1e6, "{:.4g} MPa", "no rock removed"));
+  };
+  line("this scene's table", np.loaded);
+  summary.set("compared_tables", compared.size());
+  for (std::size_t k = 0; k < compared.size(); ++k) {
+    const ComparedTable& c = compared[k];
+    BitModel m(m0.layout(), load_table_specs({c.ref}, pin), settings.options);
+    const BitState st = m.evaluate(np.op, m.as_loaded_forces(np.op.wob));
+    line(c.label, st);
+    const std::string p = fmt::format("compared_table_{}_", k + 1);
+    summary.set(p + "label", c.label);
+    summary.set(p + "file", c.ref.file.string());
+    summary.set(p + "rop_m_per_h", st.rop * mh);
+    summary.set(p + "tob_N_m", st.tob);
+    summary.set(p + "mse_teale_Pa", finite_or_nan(st.mse_teale));
+    rop_lo = std::min(rop_lo, st.rop);
+    rop_hi = std::max(rop_hi, st.rop);
+    mse_lo = std::min(mse_lo, st.mse_teale);
+    mse_hi = std::max(mse_hi, st.mse_teale);
+  }
+  summary.set("rop_m_per_h_tables_low", rop_lo * mh);
+  summary.set("rop_m_per_h_tables_high", rop_hi * mh);
+  summary.set("mse_teale_Pa_tables_low", finite_or_nan(mse_lo));
+  summary.set("mse_teale_Pa_tables_high", finite_or_nan(mse_hi));
+  out += fmt::format("    range: ROP {:.2f}-{:.2f} m/h\n", rop_lo * mh, rop_hi * mh);
+  return out;
+}
+
 std::vector<BitLayout> read_layouts(const Config& root) {
   std::vector<BitLayout> out;
   if (root.has("layouts")) {
@@ -276,7 +319,10 @@ std::unique_ptr<Scene> make_bit_scene(const Config& root) {
   pin.scheme = s->settings.options.scheme;
   // Without `table` / `tables` a bit scene reads the shipped DEM table (decision 73); the synthetic
   // table is for tests and for users who state a cutter law by naming it.
-  s->tables = read_table_specs(root, pin, default_bit_table().string());
+  const std::vector<TableRef> refs = read_table_refs(root, true, default_bit_table().string());
+  s->tables = load_table_specs(refs, pin);
+  s->compared = read_compared_tables(root, refs);
+  for (const ComparedTable& c : s->compared) (void)load_table_specs({c.ref}, pin);  // read and checked now
   std::vector<const SurrogateTable*> read;
   for (const auto& t : s->tables) {
     s->table_note += (s->table_note.empty() ? "" : "; ") + t.table.source_name;

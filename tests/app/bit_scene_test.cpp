@@ -2,6 +2,7 @@
 // per-cutter tables (HDF5 and CSV); `drillsim info` gives a table's account; bad input is exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/scenes/scene_factories.hpp"
@@ -73,4 +74,37 @@ TEST(SyntheticTableScene, TheShippedTableIsWhatItsSceneMakes) {
   for (const char* d : {"/mean_cut_depth_m", "/mean_horizontal_force_N_per_m", "/axes/force_N_per_m"})
     EXPECT_EQ(fresh.read(d), shipped.read(d)) << d;
   fs::remove_all(out);
+}
+
+// The nominal point on compared tables (`compare_tables`, decision 117): each compared table's ROP,
+// torque and MSE are the scene's own figures when the scene reads that table, and the range spans them.
+TEST(BitScene, ComparedTablesGiveTheFiguresOfTheSceneOnThatTable) {
+  const std::string src = DRILLSIM_SOURCE_DIR;
+  const fs::path d = drillsim::testing::fresh_run_dir("bit_scene", "compared");
+  const std::string sets = " --quiet --no-plots --set model.interval=none --set model.settle=false";
+  const auto both = drillsim::testing::run_drillsim("run " + src + "/configs/scenes/bit_8in_carthage.yaml --out " +
+                                                    (d / "both").string() + sets);
+  ASSERT_EQ(both.exit_code, 0) << both.output;
+  EXPECT_NE(both.output.find("tables made under other stated choices"), std::string::npos) << both.output;
+  const auto s = drillsim::testing::summary_of(d / "both");
+  ASSERT_EQ(s.at("compared_tables").get<int>(), 2);
+  const auto alone = drillsim::testing::run_drillsim("run " + src + "/configs/scenes/bit_8in_carthage.yaml --out " +
+                                                     (d / "alone").string() + sets + " --set table=" + src +
+                                                     "/tables/carthage_scratch_fine_flushed.h5 --set compare_tables=[]");
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  const auto a = drillsim::testing::summary_of(d / "alone");
+  EXPECT_EQ(s.at("compared_table_2_label").get<std::string>(), "debris flushed");
+  for (const char* key : {"rop_m_per_h", "tob_N_m", "mse_teale_Pa"})
+    EXPECT_NEAR(s.at(std::string("compared_table_2_") + key).get<double>(), a.at(key).get<double>(),
+                1e-9 * a.at(key).get<double>())
+        << key;
+  std::vector<double> rop{s.at("rop_m_per_h").get<double>(), s.at("compared_table_1_rop_m_per_h").get<double>(),
+                          s.at("compared_table_2_rop_m_per_h").get<double>()};
+  EXPECT_DOUBLE_EQ(s.at("rop_m_per_h_tables_low").get<double>(), *std::min_element(rop.begin(), rop.end()));
+  EXPECT_DOUBLE_EQ(s.at("rop_m_per_h_tables_high").get<double>(), *std::max_element(rop.begin(), rop.end()));
+  // A compared table that is the scene's own is refused before any work, naming the key.
+  const auto own = drillsim::testing::run_drillsim("validate " + src + "/configs/scenes/bit_8in_carthage.yaml --set table=" +
+                                                   src + "/tables/carthage_scratch_fine.h5");
+  EXPECT_EQ(own.exit_code, 2) << own.output;
+  EXPECT_NE(own.output.find("compare_tables"), std::string::npos) << own.output;
 }
