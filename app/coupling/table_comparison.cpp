@@ -125,7 +125,7 @@ std::string table_comparison_text(const TableComparison& c, const ds::DrillFigur
                      plain ? fmt::format("{:>11}", "VARD gain") : "");
   const auto line = [&](const std::string& label, const ds::DrillFigures& a, const std::optional<ds::DrillFigures>& b) {
     out += fmt::format("  {:<28}{:>12.2f}{}{:>10}{}\n", label, a.mean_rop * 3600,
-                       plain && b ? fmt::format("{:>15.2f}", b->mean_rop * 3600) : std::string(plain ? "            n/a" : ""),
+                       plain && b ? fmt::format("{:>15.2f}", b->mean_rop * 3600) : (plain ? fmt::format("{:>15}", "n/a") : ""),
                        mse_text(a), plain ? fmt::format("{:>11}", gain_text(vard_gain(a, b))) : "");
   };
   line("this scene's table", own, own_without);
