@@ -218,7 +218,8 @@ TEST(CoupledDrill, ComparedTablesGiveTheFiguresOfTheirOwnRunsAndTheirRange) {
   ASSERT_EQ(both.exit_code, 0) << both.output;
   EXPECT_NE(both.output.find("tables made under other stated choices"), std::string::npos) << both.output;
   const auto s = summary_of(d / "both");
-  ASSERT_EQ(s.at("compared_tables").get<int>(), 2);
+  const int compared = s.at("compared_tables").get<int>();
+  ASSERT_EQ(compared, 3);
   EXPECT_EQ(s.at("compared_table_1_label").get<std::string>(), "debris kept (2D pile)");
   const std::string kept = std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch_fine.h5";
   const auto alone = run_drillsim("run " + kConfigs + "quickstart.yaml --out " + (d / "alone").string() + sets +
@@ -235,7 +236,7 @@ TEST(CoupledDrill, ComparedTablesGiveTheFiguresOfTheirOwnRunsAndTheirRange) {
   // The ranges span the scene's own figure and the compared ones, and nothing wider.
   for (const std::string key : {"mean_rop_m_per_h", "without_vard_mean_rop_m_per_h", "vard_rop_gain"}) {
     std::vector<double> v{s.at(key).get<double>()};
-    for (int k = 1; k <= 2; ++k) v.push_back(s.at("compared_table_" + std::to_string(k) + "_" + key).get<double>());
+    for (int k = 1; k <= compared; ++k) v.push_back(s.at("compared_table_" + std::to_string(k) + "_" + key).get<double>());
     EXPECT_DOUBLE_EQ(s.at(key + "_tables_low").get<double>(), *std::min_element(v.begin(), v.end())) << key;
     EXPECT_DOUBLE_EQ(s.at(key + "_tables_high").get<double>(), *std::max_element(v.begin(), v.end())) << key;
   }
