@@ -116,15 +116,16 @@ std::vector<TableRef> read_table_refs(const Config& root, bool must_exist, std::
   return refs;
 }
 
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ea, eb;
+  return std::filesystem::weakly_canonical(a, ea) == std::filesystem::weakly_canonical(b, eb);
+}
+
 std::vector<ComparedTable> read_compared_tables(const Config& root, const std::vector<TableRef>& own) {
   std::vector<ComparedTable> out;
   if (!root.has("compare_tables")) return out;
   if (own.size() != 1)
     root.fail("compare_tables", "compares the scene's one table with others, and this scene reads several ('tables')");
-  const auto same_file = [](const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code ea, eb;
-    return std::filesystem::weakly_canonical(a, ea) == std::filesystem::weakly_canonical(b, eb);
-  };
   for (const Config& t : root.map_list("compare_tables")) {
     ComparedTable c;
     c.label = t.string("label");

@@ -51,6 +51,9 @@ std::vector<TableSpec> load_table_specs(const std::vector<TableRef>& refs, Inter
 /// Both at once: every table read and checked now.
 std::vector<TableSpec> read_table_specs(const Config& root, InterpolationOptions pin_options,
                                         std::optional<std::string> default_table = std::nullopt);
+/// True when the two paths name the same file (after resolving `.`, `..` and links where they exist).
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+
 /// One entry of `compare_tables` (bit and drill scenes, decision 117): a table made under another stated
 /// modelling choice — the label says which, e.g. "debris kept" — evaluated at the scene's point beside
 /// the scene's own table, so that the report shows how far that choice moves the figures.

@@ -29,11 +29,6 @@ TablePlan read_table_scene(const Config& ts) {
   if (kind != "table") ts.fail("scene", fmt::format("'{}' is not a table scene (scene: table)", kind));
   return TablePlan(dem::read_table_sweep(ts));
 }
-
-bool same_file(const fs::path& a, const fs::path& b) {
-  std::error_code ea, eb;
-  return fs::weakly_canonical(a, ea) == fs::weakly_canonical(b, eb);
-}
 }  // namespace
 
 BitModelBitSpec read_bit_model_bit(const Config& bit, double nominal_wob, double nominal_rpm, double bhp) {
@@ -50,7 +45,7 @@ BitModelBitSpec read_bit_model_bit(const Config& bit, double nominal_wob, double
     const fs::path made = spec.table_plan->sweep.output;
     if (bit.has("table")) {
       spec.tables = bit::read_table_refs(bit, false);
-      if (!same_file(spec.tables.front().file, made)) {
+      if (!bit::same_file(spec.tables.front().file, made)) {
         bit.fail("table", fmt::format("names {} but the table scene writes {}", spec.tables.front().file.string(),
                                       made.string()));
       }
