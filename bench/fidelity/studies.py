@@ -69,6 +69,12 @@ QS_TABLE_SOURCES = [
      "kept",
      qs_on("carthage_scratch.h5", "table_carthage_scratch.yaml"),
      qs_on("carthage_scratch_fine.h5", "table_carthage_scratch_fine.yaml")),
+    ("DEM grain size (R_min 0.5 vs 0.35 mm, 30 MPa)",
+     "the quickstart at 30 MPa on the default recipe at R_min 0.35 mm (tables/carthage_scratch_fine_side_flow_r035.h5, "
+     "its 30 MPa column only; decision 119) against the default table at 30 MPa",
+     qs_on("carthage_scratch_fine_side_flow_r035.h5", "table_carthage_scratch_fine_side_flow_r035.yaml") +
+     ["operation.bhp=30 MPa"],
+     QS_FIXED + ["operation.bhp=30 MPa"]),
     ("debris rule (pile capped vs flushed)",
      "the quickstart on the fine table made with the loose debris above the surface flushed "
      "(tables/carthage_scratch_fine_flushed.h5) against the default, which caps the pile at the side-flow height",
