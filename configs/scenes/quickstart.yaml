@@ -26,8 +26,9 @@ bit:
     - {label: grains R_min 0.35 mm, table: ../../tables/carthage_scratch_fine_side_flow_r035.h5}
   model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
   # rings: coarse/default/fine give the same ROP, MSE and gain within 0.02 % here (the ODE dominates the cost).
-  # The report's intervals (the table's standard error and the interpolation difference, 6 more drill runs,
-  # about 8 s): model.interval: none turns them off.
+  # The report's intervals (the table's standard error, the interpolation difference and the other rule
+  # below the scratches: 8 more drill runs, about 1 s): model.interval: none turns them off. The compared
+  # tables above add 2 drill runs each (about 0.2 s each); compare_tables: [] turns them off.
   share: as_loaded
   rock: {ucs: 100 MPa, friction_angle: 30 deg}   # Carthage's laboratory UCS (the calibration's target); φ assumed
 vard:
