@@ -204,11 +204,20 @@ BitNotes notes_for_point(BitModel& model, const OperatingPoint& op, const BitSta
                                                      per_pass / *grain, *grain * 1e3)
                                        : fmt::format(" (the table's smallest grain radius: {:.3g} mm)", *grain * 1e3))
             : " (the table does not state its grain size)"));
+  summary.set("depth_per_pass_resolved_over_grain_radius", kResolvedDepthInGrains);
   if (grain && std::isfinite(per_pass) && per_pass < *grain) {
     notes.warnings.push_back(fmt::format(
         "resolution: the mean depth per cutter pass ({:.3g} mm) is below the DEM's resolution (its smallest grain "
         "radius, {:.3g} mm): the table's depths there are the grain tops' noise rather than a resolved cut",
         per_pass * 1e3, *grain * 1e3));
+  } else if (grain && std::isfinite(per_pass) && per_pass < kResolvedDepthInGrains * *grain) {
+    notes.warnings.push_back(fmt::format(
+        "grain size: the mean depth per cutter pass ({:.3g} mm) is {:.2g} × the table's smallest grain radius; a "
+        "scratch's forces stop changing with the grain size only from about {:g} grain radii deep ({:.3g} mm here; "
+        "docs/cutting.md, \"Depth of cut and grain size are one variable\"): shallower, they carry a grain-scale "
+        "excess (1.5–2.3× at 2–4 radii on the default recipe at 30 MPa), so this ROP and MSE are the grain size's as "
+        "much as the rock's",
+        per_pass * 1e3, per_pass / *grain, kResolvedDepthInGrains, kResolvedDepthInGrains * *grain * 1e3));
   }
   for (const auto& w : notes.warnings) summary.warn(w);
   return notes;
