@@ -208,7 +208,10 @@ Config Config::open(const std::string& key, YAML::Node node, fs::path file) cons
     } catch (const YAML::Exception& e) {
       throw InputError(fmt::format("command line --set {}: cannot read '{}': {}", k, v, e.msg));
     }
-    node[rest] = value;
+    // `--set key=null` (or `~`, or nothing after '=') removes the key, so the scene reads it as not set (its
+    // default, or none) — as a file without the key would; keeping a null there would leave a key nothing reads.
+    if (value.IsNull()) node.remove(rest);
+    else node[rest] = value;
     shared_->applied.insert(k);
   }
   shared_->opened.push_back({p, node, file});

@@ -88,6 +88,19 @@ TEST(Config, OverrideOfAKeyNoMapHoldsIsReported) {
   EXPECT_NE(msg.find("--set nowhere.deep.key: no such key"), std::string::npos) << msg;
 }
 
+TEST(Config, ANullOverrideRemovesTheKeySoTheSceneReadsItAsNotSet) {
+  const Config c = Config::parse("a: 1\nb:\n  c: 2\n  d: 3\n", "s.yaml", {"b.c=null", "a=~", "b.e=null"});
+  EXPECT_FALSE(c.has("a"));
+  EXPECT_DOUBLE_EQ(c.number("a", 5.0), 5.0);
+  const Config b = c.child("b");
+  EXPECT_FALSE(b.has("c"));
+  EXPECT_DOUBLE_EQ(b.number("c", 7.0), 7.0);
+  EXPECT_DOUBLE_EQ(b.number("d", 0.0), 3.0);
+  EXPECT_NO_THROW(c.finish());  // nothing left unread, and a null override of an absent key is no error
+  const std::string resolved = c.resolved_yaml();
+  EXPECT_EQ(resolved.find("c: 2"), std::string::npos) << resolved;
+}
+
 TEST(Config, ListsOfQuantitiesAndMaps) {
   const Config c = Config::parse("wob: [10 kN, 20 kN, 30000]\nsections:\n  - {length: 10 m}\n  - {length: 2 ft}\n",
                                  "l.yaml");
