@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "bit_model/bit_notes.hpp"
+#include "core/scratch_table.hpp"
 #include "core/surrogate_table.hpp"
 #include "core/table_consistency.hpp"
 #include "cutter_dem/code_version.hpp"
@@ -66,6 +68,19 @@ void print_scratch_source(const SurrogateTable& t) {
     const long pooled = c < src.pooled.size() ? static_cast<long>(src.pooled[c]) : 0;
     std::printf("  %s: d: thrust/F_h kN/m  %s%s\n", where.c_str(), row.c_str(),
                 pooled ? fmt::format(" ({} scratches pooled)", pooled).c_str() : "");
+  }
+  // The scratches' depths in grains: a scratch's forces depend on d/R_min and level off only from
+  // kResolvedDepthInGrains (decision 123), so a reader sees which of the table's depths are resolved.
+  if (const std::optional<double> r = bit::table_grain_radius(t); r && nd > 0) {
+    std::string xs;
+    std::size_t below = 0;
+    for (std::size_t i = 0; i < nd; ++i) {
+      xs += fmt::format("{}{:.3g}", i ? ", " : "", src.depth_m[i] / *r);
+      below += src.depth_m[i] < kResolvedDepthInGrains * *r;
+    }
+    std::printf("  depths in grains d/R_min (R_min %g mm): %s; %zu of %zu below the %g radii from which a scratch's "
+                "forces stop changing with the grain size (decision 123)\n",
+                *r * 1e3, xs.c_str(), below, nd, kResolvedDepthInGrains);
   }
 }
 

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/scratch_table.hpp"
+
 namespace drillsim::bit {
 
 std::optional<double> table_grain_radius(const SurrogateTable& table) {

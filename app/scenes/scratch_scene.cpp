@@ -131,6 +131,10 @@ class ScratchScene : public Scene {
     summary.set("ductile_drag_ratio", analysed ? a.ductile_drag_ratio : std::nan(""));
     summary.set("plateau_depths", analysed ? a.plateau_count : 0);
     summary.set("transition_depth_m", analysed ? a.transition_depth_m : std::nan(""));  // null: no transition
+    // The same in grains: the model has no length but its grains', so its transition sits at a depth in grains
+    // (decision 123; docs/cutting.md, "Depth of cut and grain size are one variable").
+    summary.set("transition_depth_over_grain_radius",
+                analysed ? a.transition_depth_m / s_.base.material.radius_min : std::nan(""));
     summary.set("brittle_exponent", analysed ? a.brittle_exponent : std::nan(""));
     summary.set("notes", analysed ? a.notes : std::string("every analysed case failed: no analysis"));
     for (const Column& c : kColumns) summary.set(std::string("cases_") + c.name, column(cases, c.value));

@@ -64,6 +64,13 @@ TEST(ScratchScene, TinySweepWritesOneRowPerDepthAndTheAnalysis) {
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_GT(s.at("ductile_specific_energy_Pa").get<double>(), 0.0);
   EXPECT_EQ(s.at("cases_depth_m").size(), 2u);
+  // the transition in grains (decision 123): the depth over R_min, or null with the depth
+  ASSERT_TRUE(s.contains("transition_depth_over_grain_radius"));
+  if (s.at("transition_depth_m").is_number())
+    EXPECT_NEAR(s.at("transition_depth_over_grain_radius").get<double>(),
+                s.at("transition_depth_m").get<double>() / s.at("radius_min_m").get<double>(), 1e-9);
+  else
+    EXPECT_TRUE(s.at("transition_depth_over_grain_radius").is_null());
   fs::remove_all(out);
 }
 
