@@ -28,6 +28,8 @@ import sys
 import h5py
 import numpy as np
 
+from table_text import print_table
+
 
 def read_table(path):
     with h5py.File(path, "r") as f:
@@ -73,16 +75,10 @@ def rows_of(tables, speeds, bhp):
 
 def print_rows(rows, markdown):
     head = ["V (m/s)", "d/R_min", "R_min (mm)", "d (mm)", "ε = F_h/d (MPa)", "σ = F_v/d (MPa)", "ζ = F_v/F_h"]
-    if markdown:
-        print("| " + " | ".join(head) + " |")
-        print("| " + " | ".join("---" for _ in head) + " |")
-    else:
-        print("  ".join(head))
-    for r in rows:
-        cells = [f"{r['speed']:g}", f"{r['x']:.2f}", f"{r['rmin'] * 1e3:g}", f"{r['depth'] * 1e3:g}",
-                 f"{r['eps'] / 1e6:.0f} ± {r['eps_se'] / 1e6:.0f}", f"{r['sig'] / 1e6:.0f} ± {r['sig_se'] / 1e6:.0f}",
-                 f"{r['sig'] / r['eps']:.2f}"]
-        print(("| " + " | ".join(cells) + " |") if markdown else "  ".join(cells))
+    print_table(head, [[f"{r['speed']:g}", f"{r['x']:.2f}", f"{r['rmin'] * 1e3:g}", f"{r['depth'] * 1e3:g}",
+                        f"{r['eps'] / 1e6:.0f} ± {r['eps_se'] / 1e6:.0f}",
+                        f"{r['sig'] / 1e6:.0f} ± {r['sig_se'] / 1e6:.0f}", f"{r['sig'] / r['eps']:.2f}"]
+                       for r in rows], markdown)
 
 
 def richardson(tables, speeds, bhp, markdown):
@@ -94,9 +90,7 @@ def richardson(tables, speeds, bhp, markdown):
     a, b = ts[0], ts[1]
     head = ["V (m/s)", "d (mm)", "force", f"R_min {a['rmin'] * 1e3:g} / {b['rmin'] * 1e3:g} mm (kN/m)",
             "R_min → 0, first order", "predicted at", "measured", "(pred − meas)/se"]
-    if markdown:
-        print("| " + " | ".join(head) + " |")
-        print("| " + " | ".join("---" for _ in head) + " |")
+    out = []
     for v in speeds:
         ca, cb = column(a, v, bhp), column(b, v, bhp)
         if ca is None or cb is None:
@@ -125,7 +119,8 @@ def richardson(tables, speeds, bhp, markdown):
                              f"{f1 / 1e3:.0f} / {f2 / 1e3:.0f}", f"{f0 / 1e3:.0f}",
                              f"{t['rmin'] * 1e3:g} mm: {pred / 1e3:.0f} ± {pred_se / 1e3:.0f}",
                              f"{meas / 1e3:.0f} ± {meas_se / 1e3:.0f}", f"{z:+.1f}"]
-                    print(("| " + " | ".join(cells) + " |") if markdown else "  ".join(cells))
+                    out.append(cells)
+    print_table(head, out, markdown)
 
 
 def plot(rows, path, bhp, ucs=None, marks=()):

@@ -21,6 +21,8 @@ import sys
 import h5py
 import numpy as np
 
+from table_text import print_table
+
 
 def read_scratches(path):
     with h5py.File(path, "r") as f:
@@ -64,18 +66,14 @@ def decompose(label, t):
 def print_rows(rows, markdown):
     head = ["table", "V (m/s)", "BHP (MPa)", "ε_c (MPa)", "F_h0 (kN/m)", "σ_c (MPa)", "F_v0 (kN/m)",
             "F_h0/p (mm)", "F_h0 share at 1.5 mm"]
-    if markdown:
-        print("| " + " | ".join(head) + " |")
-        print("| " + " | ".join("---" for _ in head) + " |")
-    else:
-        print("  ".join(head))
+    out = []
     for r in rows:
         share = r["fh0"] / (r["eps"] * 1.5e-3 + r["fh0"])
-        cells = [r["label"], f"{r['speed']:g}", f"{r['bhp'] / 1e6:g}", f"{r['eps'] / 1e6:.0f} ± {r['eps_se'] / 1e6:.0f}",
-                 f"{r['fh0'] / 1e3:.0f} ± {r['fh0_se'] / 1e3:.0f}", f"{r['sig'] / 1e6:.0f} ± {r['sig_se'] / 1e6:.0f}",
-                 f"{r['fv0'] / 1e3:.0f} ± {r['fv0_se'] / 1e3:.0f}",
-                 f"{r['fh0'] / r['bhp'] * 1e3:.1f}" if r["bhp"] > 0 else "—", f"{share:.2f}"]
-        print(("| " + " | ".join(cells) + " |") if markdown else "  ".join(cells))
+        out.append([r["label"], f"{r['speed']:g}", f"{r['bhp'] / 1e6:g}", f"{r['eps'] / 1e6:.0f} ± {r['eps_se'] / 1e6:.0f}",
+                    f"{r['fh0'] / 1e3:.0f} ± {r['fh0_se'] / 1e3:.0f}", f"{r['sig'] / 1e6:.0f} ± {r['sig_se'] / 1e6:.0f}",
+                    f"{r['fv0'] / 1e3:.0f} ± {r['fv0_se'] / 1e3:.0f}",
+                    f"{r['fh0'] / r['bhp'] * 1e3:.1f}" if r["bhp"] > 0 else "—", f"{share:.2f}"])
+    print_table(head, out, markdown)
 
 
 def plot(rows, png, ucs=None):
