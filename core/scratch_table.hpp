@@ -19,8 +19,9 @@ namespace drillsim {
 /// 123). A bonded-particle model has no length but its grains', so a scratch's ε = F_h/d and
 /// σ = F_v/d depend on d/R_min: on the default table's recipe at 30 MPa (three grain sizes, 0.5,
 /// 0.35, 0.25 mm, on one curve) they fall from 450 / 200 MPa at d = R_min to 117 / 56 MPa at 12 R_min
-/// and are within 7 % of that from ~8 R_min on; at 2–4 R_min they are 1.5–2.3× it. A measured
-/// figure of this model and this recipe, not a law of rock.
+/// and are within 7 % of that from ~8 R_min on; at 2–4 R_min they are 1.5–2.3× it. At 15 MPa the
+/// curve levels about as early; at 5 MPa it still falls at 8.6 R_min, so at low pressure 8 is a
+/// lower bound. A measured figure of this model and this recipe, not a law of rock.
 inline constexpr double kResolvedDepthInGrains = 8.0;
 
 /// "extend" / "origin", or nothing.
