@@ -10,10 +10,10 @@
 //
 // Genesis is exact under the scaling (the same packing to the bit). The cut is not exact: the closest
 // point of a grain on a wall segment is computed from both of the segment's ends, and the side walls'
-// top is set 0.02 m above the cutter in metres (cut_run.cpp), so their rounding differs after scaling;
-// the release stays exact to the bit with those tops scaled too, and parts at round-off without (after
-// ~300 steps, 1e-9 m by 1,500), after which, as every DEM run does, the scaled twin is another
-// realisation of the same cut. So the scratches are compared as the seeds scatter, over three packings.
+// top is set 0.02 m (in metres) above the cutter's reach (cut_run.cpp), so their rounding differs after
+// scaling; the release stays exact to the bit with those tops scaled too (checked on a copy of the
+// cut's walls) and parts at round-off without (after ~300 steps, 1e-9 m by 1,500), after which, as every
+// DEM run does, the scaled twin is another realisation of the same cut. So the scratches are compared as the seeds scatter, over three packings.
 // Should an absolute length (a tolerance in metres, a fixed bin) decide the cut, the first comparison
 // fails; the second shows that d/R_min moves ε well beyond that tolerance.
 #include <gtest/gtest.h>
