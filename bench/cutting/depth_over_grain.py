@@ -129,6 +129,7 @@ def plot(rows, path, bhp, ucs=None, marks=()):
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), sharex=True)
+    v_min = min(r["speed"] for r in rows)
     markers = {}
     for r in rows:
         markers.setdefault(r["rmin"], "osD^v<>"[len(markers) % 7])
@@ -138,9 +139,9 @@ def plot(rows, path, bhp, ucs=None, marks=()):
             x = [r["x"] for r in sel]
             y = [r[key] / 1e6 for r in sel]
             e = [r[key + "_se"] / 1e6 for r in sel]
-            ax.errorbar(x, y, yerr=e, marker=markers[rmin], capsize=3, linestyle="-" if v == min(r["speed"] for r in rows) else ":",
-                        color="C0" if v == min(r["speed"] for r in rows) else "C3",
-                        mfc="none" if v != min(r["speed"] for r in rows) else None,
+            slowest = v == v_min  # the slowest speed solid and filled, the others dotted and open
+            ax.errorbar(x, y, yerr=e, marker=markers[rmin], capsize=3, linestyle="-" if slowest else ":",
+                        color="C0" if slowest else "C3", mfc=None if slowest else "none",
                         label=f"R_min {rmin * 1e3:g} mm, {v:g} m/s")
         if ucs and key == "eps":
             ax.axhline(ucs, color="k", linestyle="--", linewidth=1, label=f"the model rock's UCS ({ucs:g} MPa)")
