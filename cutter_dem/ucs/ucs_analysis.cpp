@@ -29,4 +29,26 @@ UcsFigures analyse_ucs_curve(const UcsCurve& c) {
   return f;
 }
 
+ResidualStrength residual_strength(const UcsCurve& c, const UcsFigures& f) {
+  ResidualStrength r;
+  constexpr double kLargeStrain = 10.0;  // × the strain at half the peak: far past the elastic range
+  constexpr double kWindowShare = 0.4;   // the last 40 % of the strain reached
+  if (c.axial_strain.empty() || f.strain_at_half_peak <= 0) return r;
+  const double end = c.axial_strain.back();
+  if (end < kLargeStrain * f.strain_at_half_peak) return r;
+  r.to_strain = end;
+  r.from_strain = (1.0 - kWindowShare) * end;
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < c.axial_strain.size(); ++k) {
+    if (c.axial_strain[k] < r.from_strain) continue;
+    sum += c.axial_stress[k];
+    ++n;
+  }
+  if (n == 0) return r;
+  r.stress = sum / static_cast<double>(n);
+  r.reached = true;
+  return r;
+}
+
 }  // namespace drillsim::dem

@@ -194,6 +194,7 @@ UcsResult run_ucs_test(const Specimen& specimen, const Material& material, const
   for (double& v : dev.axial_stress) v -= s.confining_stress;
   res.figures = analyse_ucs_curve(dev);
   res.figures.ucs += s.confining_stress;
+  res.residual = residual_strength(res.curve, res.figures);
   return res;
 }
 

@@ -24,6 +24,7 @@ namespace drillsim::dem {
 struct UcsResult {
   UcsCurve curve;
   UcsFigures figures;
+  ResidualStrength residual;  // on σ_axial (σ3 included); reached only when run to large strain
   std::vector<BrokenBond> cracks;
   ParticleSnapshot start, peak, end;
   std::size_t particles = 0, bonds = 0;

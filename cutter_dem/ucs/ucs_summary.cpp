@@ -33,6 +33,13 @@ void fill_ucs_summary(Summary& s, const UcsResult& r, const Specimen& sp, const 
   s.set("floaters_removed", static_cast<std::int64_t>(sp.floaters_removed));
   s.set("axial_strain_at_peak", r.figures.strain_at_peak);
   s.set("axial_strain_at_half_peak", r.figures.strain_at_half_peak);
+  // Only a test run on to large strain (post_peak_fraction low, max_axial_strain a few %) has one.
+  if (r.residual.reached) {
+    s.set("residual_axial_stress_Pa", r.residual.stress);
+    s.set("residual_over_peak", r.residual.stress / r.figures.ucs);
+    s.set("residual_window_axial_strain_from", r.residual.from_strain);
+    s.set("residual_window_axial_strain_to", r.residual.to_strain);
+  }
   s.set("specimen_reused", reused);
   s.set("specimen_file", specimen_file.string());
   s.set("fidelity", u.fidelity);
