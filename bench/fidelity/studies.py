@@ -75,6 +75,13 @@ QS_TABLE_SOURCES = [
      qs_on("carthage_scratch_fine_side_flow_r035.h5", "table_carthage_scratch_fine_side_flow_r035.yaml") +
      ["operation.bhp=30 MPa"],
      QS_FIXED + ["operation.bhp=30 MPa"]),
+    ("broken rock (bonds keep their faces vs bare contacts, 30 MPa)",
+     "the quickstart at 30 MPa on the default recipe on the rock whose broken bonds keep their faces "
+     "(tables/carthage_scratch_fine_side_flow_faces.h5, its 30 MPa column only; decision 124: the same UCS, E and "
+     "nu, a stronger broken state) against the default table at 30 MPa",
+     qs_on("carthage_scratch_fine_side_flow_faces.h5", "table_carthage_scratch_fine_side_flow_faces.yaml") +
+     ["operation.bhp=30 MPa"],
+     QS_FIXED + ["operation.bhp=30 MPa"]),
     ("debris rule (pile capped vs flushed)",
      "the quickstart on the fine table made with the loose debris above the surface flushed "
      "(tables/carthage_scratch_fine_flushed.h5) against the default, which caps the pile at the side-flow height",

@@ -18,12 +18,14 @@ bit:
   table_scene: table_carthage_scratch_fine_side_flow.yaml
   # The same run on the two other shipped fine tables, made from the same scratches under the debris
   # rule's two bounds (decisions 107, 115-117), and on the same recipe with finer grains (R_min 0.35 mm,
-  # its 30 MPa column only: read at 30 MPa, clamped and counted; decision 119): the report prints how far
-  # each moves ROP and the gain.
+  # its 30 MPa column only: read at 30 MPa, clamped and counted; decision 119), and on the same recipe on
+  # the rock whose broken bonds keep their faces (the same UCS, E and nu, a stronger broken state; 30 MPa
+  # column only; decision 124): the report prints how far each moves ROP and the gain.
   compare_tables:
     - {label: debris kept (2D pile), table: ../../tables/carthage_scratch_fine.h5}
     - {label: debris flushed, table: ../../tables/carthage_scratch_fine_flushed.h5}
     - {label: grains R_min 0.35 mm, table: ../../tables/carthage_scratch_fine_side_flow_r035.h5}
+    - {label: broken bonds keep faces, table: ../../tables/carthage_scratch_fine_side_flow_faces.h5}
   model: {rings: default, clamp: true, low_speed: clamp, load_share: equal, settle: false}
   # rings: coarse/default/fine give the same ROP, MSE and gain within 0.02 % here (the ODE dominates the cost).
   # The report's intervals (the table's standard error, the interpolation difference and the other rule

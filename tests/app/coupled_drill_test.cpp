@@ -219,7 +219,7 @@ TEST(CoupledDrill, ComparedTablesGiveTheFiguresOfTheirOwnRunsAndTheirRange) {
   EXPECT_NE(both.output.find("tables made under other stated choices"), std::string::npos) << both.output;
   const auto s = summary_of(d / "both");
   const int compared = s.at("compared_tables").get<int>();
-  ASSERT_EQ(compared, 3);
+  ASSERT_EQ(compared, 4);
   EXPECT_EQ(s.at("compared_table_1_label").get<std::string>(), "debris kept (2D pile)");
   const std::string kept = std::string(DRILLSIM_SOURCE_DIR) + "/tables/carthage_scratch_fine.h5";
   const auto alone = run_drillsim("run " + kConfigs + "quickstart.yaml --out " + (d / "alone").string() + sets +

@@ -20,21 +20,10 @@
 namespace drillsim::dem::cutting {
 namespace {
 
-// The small test scratch of cut_scale_free_test.cpp: R_min 1 mm, 70 x 30 mm, a 6 mm cutter with a 0.4 mm
-// chamfer, 4 mm deep (d/R_min 4) for 15 ms at 2 m/s, relative damping, the side-flow cap of a 6 mm cutter.
+// The small test scratch at 20 MPa (test_cuts::pressed_scratch), on either rock.
 CutSetup pressed_scratch(std::uint64_t seed, bool faces) {
-  CutSetup s = test_cuts::small_cut(1.0);
-  s.material.seed = seed;
+  CutSetup s = test_cuts::pressed_scratch(seed);
   s.material.broken_interface = faces;
-  s.control = CutControl::Depth;
-  s.depth_of_cut = 4e-3;
-  s.numerics.damping = DampingKind::Relative;
-  s.bhp = TimeProfile::constant(20e6);
-  s.stop.duration = 15e-3;
-  s.cutter.chamfer_length = 0.4e-3;
-  s.cutter.blade_height = 0.0;
-  s.debris = DebrisRule::side_flow;
-  s.side_flow.cutter_width = 6e-3;
   return s;
 }
 

@@ -54,24 +54,6 @@ CutSetup scaled(CutSetup s, double lambda) {
   return s;
 }
 
-// The small test scratch (R_min 1 mm, 70 x 30 mm, a 6 mm cutter with a 0.4 mm chamfer) 4 mm deep for 15 ms
-// at 2 m/s, at 20 MPa (the cutter stays on the rock: a steadier mean), with the side-flow cap of a 6 mm
-// cutter.
-CutSetup pressed_scratch(std::uint64_t seed) {
-  CutSetup s = test_cuts::small_cut(1.0);
-  s.material.seed = seed;
-  s.control = CutControl::Depth;
-  s.depth_of_cut = 4e-3;
-  s.numerics.damping = DampingKind::Relative;
-  s.bhp = TimeProfile::constant(20e6);
-  s.stop.duration = 15e-3;
-  s.cutter.chamfer_length = 0.4e-3;
-  s.cutter.blade_height = 0.0;
-  s.debris = DebrisRule::side_flow;
-  s.side_flow.cutter_width = 6e-3;
-  return s;
-}
-
 struct Stresses {
   double eps = 0, zeta = 0;  // means over the seeds: ε (Pa), ζ
 };
@@ -80,7 +62,7 @@ Stresses over_seeds(double lambda_all, double lambda_grains_only, const char* la
   Stresses m;
   const std::vector<std::uint64_t> seeds = {1, 2, 3};
   for (std::uint64_t seed : seeds) {
-    CutSetup s = scaled(pressed_scratch(seed), lambda_all);
+    CutSetup s = scaled(test_cuts::pressed_scratch(seed), lambda_all);
     s.material.radius_min *= lambda_grains_only;
     const CutFigures f = run_cut(s).figures;
     std::printf("%s, seed %llu: eps %.4g MPa, zeta %.3g\n", label, static_cast<unsigned long long>(seed),

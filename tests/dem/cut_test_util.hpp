@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/summary.hpp"
 #include "cutter_dem/cutting/cut_run.hpp"
@@ -31,6 +32,24 @@ inline CutSetup small_cut(double force_N_per_m, double duration_s = 0.01) {
 
 /// A cut summary's energy parts (issue #12 item 9) with the residual sum to the input, and the residual is
 /// under 2 % of it.
+// The small test scratch at pressure: R_min 1 mm, 70 x 30 mm, a 6 mm cutter with a 0.4 mm chamfer and no
+// blade, 4 mm deep (d/R_min 4) for 15 ms at 2 m/s, relative damping, at 20 MPa (the cutter stays on the
+// rock: a steadier mean), with the side-flow cap of a 6 mm cutter.
+inline CutSetup pressed_scratch(std::uint64_t seed) {
+  CutSetup s = small_cut(1.0);
+  s.material.seed = seed;
+  s.control = CutControl::Depth;
+  s.depth_of_cut = 4e-3;
+  s.numerics.damping = DampingKind::Relative;
+  s.bhp = TimeProfile::constant(20e6);
+  s.stop.duration = 15e-3;
+  s.cutter.chamfer_length = 0.4e-3;
+  s.cutter.blade_height = 0.0;
+  s.debris = DebrisRule::side_flow;
+  s.side_flow.cutter_width = 6e-3;
+  return s;
+}
+
 inline void expect_energy_parts_sum_to_the_input(const Summary& sm) {
   double parts = 0;
   for (const char* k : {"energy_kinetic_J_per_m", "energy_strain_J_per_m", "energy_friction_J_per_m",
