@@ -9,12 +9,14 @@
 scene: bit
 table: ../../tables/carthage_scratch_fine_side_flow.h5   # the default: the DEM table from scratches, R_min 0.5 mm, debris side_flow (0.02-1 MN/m, 1-3.5 m/s, 5-45 MPa)
 # The same point on the two other fine tables from the same scratches, made under the debris rule's
-# bounds (decisions 107, 115-117), and on the same recipe with finer grains (R_min 0.35 mm, 30 MPa only;
-# decision 119): the report prints how far each moves the figures.
+# bounds (decisions 107, 115-117), on the same recipe with finer grains (R_min 0.35 mm, 30 MPa only;
+# decision 119) and on the rock whose broken bonds keep their faces (30 MPa only; decision 124): the
+# report prints how far each moves the figures.
 compare_tables:
   - {label: debris kept (2D pile), table: ../../tables/carthage_scratch_fine.h5}
   - {label: debris flushed, table: ../../tables/carthage_scratch_fine_flushed.h5}
   - {label: grains R_min 0.35 mm, table: ../../tables/carthage_scratch_fine_side_flow_r035.h5}
+  - {label: broken bonds keep faces, table: ../../tables/carthage_scratch_fine_side_flow_faces.h5}
 layout: ../bits/pdc_8.5in_6blade.yaml
 operating:
   wob: 80 kN

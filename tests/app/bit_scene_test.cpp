@@ -87,7 +87,8 @@ TEST(BitScene, ComparedTablesGiveTheFiguresOfTheSceneOnThatTable) {
   ASSERT_EQ(both.exit_code, 0) << both.output;
   EXPECT_NE(both.output.find("tables made under other stated choices"), std::string::npos) << both.output;
   const auto s = drillsim::testing::summary_of(d / "both");
-  ASSERT_EQ(s.at("compared_tables").get<int>(), 3);
+  const int compared = s.at("compared_tables").get<int>();
+  ASSERT_EQ(compared, 4);
   const auto alone = drillsim::testing::run_drillsim("run " + src + "/configs/scenes/bit_8in_carthage.yaml --out " +
                                                      (d / "alone").string() + sets + " --set table=" + src +
                                                      "/tables/carthage_scratch_fine_flushed.h5 --set compare_tables=[]");
@@ -99,7 +100,7 @@ TEST(BitScene, ComparedTablesGiveTheFiguresOfTheSceneOnThatTable) {
                 1e-9 * a.at(key).get<double>())
         << key;
   std::vector<double> rop{s.at("rop_m_per_h").get<double>()};
-  for (int k = 1; k <= 3; ++k) rop.push_back(s.at("compared_table_" + std::to_string(k) + "_rop_m_per_h").get<double>());
+  for (int k = 1; k <= compared; ++k) rop.push_back(s.at("compared_table_" + std::to_string(k) + "_rop_m_per_h").get<double>());
   EXPECT_DOUBLE_EQ(s.at("rop_m_per_h_tables_low").get<double>(), *std::min_element(rop.begin(), rop.end()));
   EXPECT_DOUBLE_EQ(s.at("rop_m_per_h_tables_high").get<double>(), *std::max_element(rop.begin(), rop.end()));
   // A compared table that is the scene's own is refused before any work, naming the key.
