@@ -5,10 +5,10 @@
 //   Law: with disks whose broken bonds leave bare contacts (Potyondy & Cundall 2004) the confined rock
 //   softens to a residual well below its peak (free rolling of round grains); a broken bond that keeps
 //   its faces (Potyondy 2012's flat-joint element, bond_interface.hpp) keeps the broken rock interlocked,
-//   and the residual stays far higher. Measured on the CLI at R_min 1 mm, σ3 30 MPa, seeds 1–3
-//   (2026-12-18): residual / peak 0.42 / 0.52 / 0.43 (bare contacts) and 0.66 / 0.62 / 0.66 (faces;
-//   seed 3's faces harden to the end of the 5 % of strain); the faces' residual 2.0–2.6× the bare
-//   contacts'.
+//   and the residual stays far higher. Measured with this test's settings (R_min 1 mm, σ3 30 MPa, seeds
+//   1–3, 2026-12-18): peak / residual 191 / 80, 189 / 83, 210 / 90 MPa with bare contacts (0.42–0.44 of
+//   the peak) and 322 / 200, 262 / 160, 307 / 234 MPa with faces (0.61–0.76); the faces' residual 1.9–2.6×
+//   the bare contacts'.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -71,13 +71,13 @@ TEST(ResidualStrength, BrokenBondsThatKeepTheirFacesKeepTheConfinedRockStrongAft
     const Strengths faces = confined_test(true, seed);
     // still frictional: the residual is above the confinement
     EXPECT_GT(bare.residual, 30e6) << "seed " << seed;
-    // the faces' residual well above the bare contacts' on every packing (measured 2.0–2.6×)
+    // the faces' residual well above the bare contacts' on every packing (measured 1.9–2.6×)
     EXPECT_GT(faces.residual, 1.5 * bare.residual) << "seed " << seed;
     bare_ratio += bare.residual / bare.peak / 3;
     faces_ratio += faces.residual / faces.peak / 3;
   }
-  // bare contacts soften to well below the peak (measured 0.46 over three packings); the faces keep
-  // most of it (0.65)
+  // bare contacts soften to well below the peak (measured 0.43 over three packings); the faces keep
+  // most of it (0.66)
   EXPECT_LT(bare_ratio, 0.6);
   EXPECT_GT(faces_ratio, 0.55);
 }
