@@ -10,7 +10,10 @@ mean), the biaxial peak and residual and the two ratios, and the least-squares k
 origin over the pairs; with --plot, the biaxial curves and ε against the residual.
 
     /usr/bin/python3 bench/cutting/post_peak.py --pair LABEL=BIAXIAL_DIR:SCRATCH_DIR[,SCRATCH_DIR...] ...
-        [--fit-min-bhp MPa] [--plot PNG] [--markdown]
+        [--predict LABEL=BIAXIAL_DIR:SCRATCH_DIR[,...] ...] [--fit-min-bhp MPa] [--plot PNG] [--markdown]
+
+--predict names pairs that are not fitted: each is printed with the ε that k predicts from its residual beside the
+ε measured, an out-of-sample check of the line.
 
 --fit-min-bhp leaves the pairs at a lower pressure out of k (at 5 MPa the small biaxial specimen has slid along
 one band by 6 % strain, a figure of the specimen rather than of the broken rock in bulk).
@@ -54,13 +57,14 @@ def parse_pair(text):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--pair", action="append", required=True)
+    ap.add_argument("--predict", action="append", default=[])
     ap.add_argument("--fit-min-bhp", type=float, default=0.0, help="MPa: pairs below it are not fitted")
     ap.add_argument("--plot")
     ap.add_argument("--markdown", action="store_true")
     args = ap.parse_args()
 
     rows, points = [], []
-    for label, biaxial, scratches in map(parse_pair, args.pair):
+    for label, biaxial, scratches in map(parse_pair, args.pair + args.predict):
         b = summary(biaxial)
         if "residual_axial_stress_Pa" not in b:
             sys.exit(f"{biaxial}: no residual_axial_stress_Pa: run the biaxial test on to large strain "
@@ -72,7 +76,8 @@ def main():
         window = f"{100 * b['residual_window_axial_strain_from']:.0f}–{100 * b['residual_window_axial_strain_to']:.0f} %"
         rows.append([label, f"{b['confining_stress_Pa'] / 1e6:.0f}", f"{mean / 1e6:.1f}{spread}", f"{peak / 1e6:.0f}",
                      f"{residual / 1e6:.0f} ({window})", f"{mean / residual:.2f}", f"{mean / peak:.2f}"])
-        points.append((label, biaxial, residual, mean, peak, b["confining_stress_Pa"] >= args.fit_min_bhp * 1e6))
+        fit = len(points) < len(args.pair) and b["confining_stress_Pa"] >= args.fit_min_bhp * 1e6
+        points.append((label, biaxial, residual, mean, peak, fit, len(points) >= len(args.pair)))
     print_table(["rock", "σ3 = BHP (MPa)", "ε (MPa)", "peak σ1 (MPa)", "residual σ1 (MPa)", "ε / residual",
                  "ε / peak"], rows, args.markdown)
     fitted = [p for p in points if p[5]]
@@ -84,6 +89,10 @@ def main():
     dev = e / (k * r) - 1
     print(f"\nε = k σ1_residual through the origin over the {len(fitted)} pairs at σ3 ≥ {args.fit_min_bhp:g} MPa: "
           f"k = {k:.2f}; ε off the line by {100 * dev.min():+.0f} … {100 * dev.max():+.0f} %")
+    for label, _, res, eps, _, _, predicted in points:
+        if predicted:
+            print(f"predicted (not fitted) {label}: ε = {k:.2f} × {res / 1e6:.0f} = {k * res / 1e6:.0f} MPa, measured "
+                  f"{eps / 1e6:.0f} MPa ({100 * (eps / (k * res) - 1):+.0f} %)")
 
     if args.plot:
         import matplotlib
@@ -98,8 +107,9 @@ def main():
         ax1.set_title("biaxial test run past its peak")
         ax1.legend(fontsize=8)
         ax1.grid(alpha=0.3)
-        for label, _, res, eps, peak, in_fit in points:
-            ax2.plot(res / 1e6, eps / 1e6, "o" if in_fit else "s", mfc=None if in_fit else "none")
+        for label, _, res, eps, peak, in_fit, predicted in points:
+            ax2.plot(res / 1e6, eps / 1e6, "^" if predicted else ("o" if in_fit else "s"),
+                     mfc=None if in_fit else "none")
             ax2.annotate(label, (res / 1e6, eps / 1e6), fontsize=7, xytext=(4, 2), textcoords="offset points")
             ax2.plot(peak / 1e6, eps / 1e6, "x", color="grey")
         top = max(max(p[4] for p in points), max(p[3] for p in points)) / 1e6 * 1.1
@@ -108,9 +118,9 @@ def main():
         ax2.plot([], [], "x", color="grey", label="against the peak σ1 instead")
         ax2.set_xlim(0, top)
         ax2.set_ylim(0, top)
-        ax2.set_xlabel("confined rock's σ1 (MPa): residual (o; open: not fitted), peak (x)")
+        ax2.set_xlabel("σ1 (MPa): residual (o fitted, □ not, △ predicted); peak (x)")
         ax2.set_ylabel("resolved scratch ε = F_h/d (MPa)")
-        ax2.set_title("the resolved cut (d = 8 R_min) follows the broken rock")
+        ax2.set_title("the resolved cut (d = 8 R_min) against the confined rock")
         ax2.legend(fontsize=8)
         ax2.grid(alpha=0.3)
         fig.tight_layout()
