@@ -203,7 +203,8 @@ TEST(ShippedTable, HoldsTheRecipeOfItsScene) {
 
 // The shipped tables made from scratches (decisions 103, 106, 107, 115, 119: R_min 1 mm, 1.5-6 mm; R_min 0.5 mm,
 // 0.5-3 mm, with the loose debris kept, flushed and capped at the side-flow height; R_min 0.35 mm, capped, 30 MPa;
-// the rock whose broken bonds keep their faces, capped, 30 MPa: decision 124): each is what its scene makes, and keeps the scratches it was inverted from; every value
+// the rock whose broken bonds keep their faces, and the one whose debris resists rolling, capped, 30 MPa:
+// decision 124): each is what its scene makes, and keeps the scratches it was inverted from; every value
 // it holds that no scratch brackets says so.
 struct ShippedScratch {
   const char* scene;
@@ -225,12 +226,15 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ShippedScratchTable,
                                            ShippedScratch{"table_carthage_scratch_fine_side_flow_r035.yaml",
                                                           "carthage_scratch_fine_side_flow_r035.h5", 4},
                                            ShippedScratch{"table_carthage_scratch_fine_side_flow_faces.yaml",
-                                                          "carthage_scratch_fine_side_flow_faces.h5", 4}),
+                                                          "carthage_scratch_fine_side_flow_faces.h5", 4},
+                                           ShippedScratch{"table_carthage_scratch_fine_side_flow_rolling.yaml",
+                                                          "carthage_scratch_fine_side_flow_rolling.h5", 4}),
                          [](const auto& info) {
                            const std::string table = info.param.table;
                            return std::string(info.param.depths == 3                          ? "Rmin1mm"
                                               : table.find("r035") != std::string::npos      ? "Rmin035mmSideFlow30MPa"
                                               : table.find("faces") != std::string::npos     ? "BrokenBondFacesSideFlow30MPa"
+                                              : table.find("rolling") != std::string::npos   ? "RollingResistanceSideFlow30MPa"
                                               : table.find("flushed") != std::string::npos   ? "Rmin05mmFlushed"
                                               : table.find("side_flow") != std::string::npos ? "Rmin05mmSideFlow"
                                                                                               : "Rmin05mm");
