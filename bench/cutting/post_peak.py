@@ -15,8 +15,8 @@ origin over the pairs; with --plot, the biaxial curves and ε against the residu
 --predict names pairs that are not fitted: each is printed with the ε that k predicts from its residual beside the
 ε measured, an out-of-sample check of the line.
 
---fit-min-bhp leaves the pairs at a lower pressure out of k (at 5 MPa the small biaxial specimen has slid along
-one band by 6 % strain, a figure of the specimen rather than of the broken rock in bulk).
+--fit-min-bhp leaves the pairs at a lower pressure out of k (at 5 MPa the cut carries 2.5–4.3× the biaxial
+post-peak, on a 25 × 50 mm and on a 50 × 100 mm specimen alike: the line holds at 15–30 MPa only).
 """
 import argparse
 import json
