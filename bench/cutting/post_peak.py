@@ -22,11 +22,17 @@ import argparse
 import json
 import os
 import sys
+from collections import namedtuple
 
 import h5py
 import numpy as np
 
 from table_text import print_table
+
+
+# One rock at one pressure: its biaxial run, its post-peak and peak σ1 (Pa), the scratches' mean ε (Pa), and whether
+# it is fitted or predicted.
+Point = namedtuple("Point", "label biaxial residual eps peak fitted predicted")
 
 
 def summary(run_dir):
@@ -76,43 +82,44 @@ def main():
         window = f"{100 * b['residual_window_axial_strain_from']:.0f}–{100 * b['residual_window_axial_strain_to']:.0f} %"
         rows.append([label, f"{b['confining_stress_Pa'] / 1e6:.0f}", f"{mean / 1e6:.1f}{spread}", f"{peak / 1e6:.0f}",
                      f"{residual / 1e6:.0f} ({window})", f"{mean / residual:.2f}", f"{mean / peak:.2f}"])
-        fit = len(points) < len(args.pair) and b["confining_stress_Pa"] >= args.fit_min_bhp * 1e6
-        points.append((label, biaxial, residual, mean, peak, fit, len(points) >= len(args.pair)))
+        predicted = len(points) >= len(args.pair)
+        fitted = not predicted and b["confining_stress_Pa"] >= args.fit_min_bhp * 1e6
+        points.append(Point(label, biaxial, residual, mean, peak, fitted, predicted))
     print_table(["rock", "σ3 = BHP (MPa)", "ε (MPa)", "peak σ1 (MPa)", "residual σ1 (MPa)", "ε / residual",
                  "ε / peak"], rows, args.markdown)
-    fitted = [p for p in points if p[5]]
+    fitted = [p for p in points if p.fitted]
     if not fitted:
         sys.exit(f"no pair at or above --fit-min-bhp {args.fit_min_bhp} MPa")
-    r = np.array([p[2] for p in fitted])
-    e = np.array([p[3] for p in fitted])
+    r = np.array([p.residual for p in fitted])
+    e = np.array([p.eps for p in fitted])
     k = float(np.dot(e, r) / np.dot(r, r))
     dev = e / (k * r) - 1
     print(f"\nε = k σ1_residual through the origin over the {len(fitted)} pairs at σ3 ≥ {args.fit_min_bhp:g} MPa: "
           f"k = {k:.2f}; ε off the line by {100 * dev.min():+.0f} … {100 * dev.max():+.0f} %")
-    for label, _, res, eps, _, _, predicted in points:
-        if predicted:
-            print(f"predicted (not fitted) {label}: ε = {k:.2f} × {res / 1e6:.0f} = {k * res / 1e6:.0f} MPa, measured "
-                  f"{eps / 1e6:.0f} MPa ({100 * (eps / (k * res) - 1):+.0f} %)")
+    for p in points:
+        if p.predicted:
+            print(f"predicted (not fitted) {p.label}: ε = {k:.2f} × {p.residual / 1e6:.0f} = {k * p.residual / 1e6:.0f} "
+                  f"MPa, measured {p.eps / 1e6:.0f} MPa ({100 * (p.eps / (k * p.residual) - 1):+.0f} %)")
 
     if args.plot:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
-        for label, biaxial, *_ in points:
-            strain, stress = curve(biaxial)
-            ax1.plot(100 * strain, stress / 1e6, label=label)
+        for p in points:
+            strain, stress = curve(p.biaxial)
+            ax1.plot(100 * strain, stress / 1e6, label=p.label)
         ax1.set_xlabel("axial strain (%)")
         ax1.set_ylabel("σ1 (MPa)")
         ax1.set_title("biaxial test run past its peak")
         ax1.legend(fontsize=8)
         ax1.grid(alpha=0.3)
-        for label, _, res, eps, peak, in_fit, predicted in points:
-            ax2.plot(res / 1e6, eps / 1e6, "^" if predicted else ("o" if in_fit else "s"),
-                     mfc=None if in_fit else "none")
-            ax2.annotate(label, (res / 1e6, eps / 1e6), fontsize=7, xytext=(4, 2), textcoords="offset points")
-            ax2.plot(peak / 1e6, eps / 1e6, "x", color="grey")
-        top = max(max(p[4] for p in points), max(p[3] for p in points)) / 1e6 * 1.1
+        for p in points:
+            ax2.plot(p.residual / 1e6, p.eps / 1e6, "^" if p.predicted else ("o" if p.fitted else "s"),
+                     mfc=None if p.fitted else "none")
+            ax2.annotate(p.label, (p.residual / 1e6, p.eps / 1e6), fontsize=7, xytext=(4, 2), textcoords="offset points")
+            ax2.plot(p.peak / 1e6, p.eps / 1e6, "x", color="grey")
+        top = max(max(p.peak for p in points), max(p.eps for p in points)) / 1e6 * 1.1
         x = np.linspace(0, top, 10)
         ax2.plot(x, k * x, "k--", lw=1, label=f"ε = {k:.2f} σ1 (residual), fitted at σ3 ≥ {args.fit_min_bhp:g} MPa")
         ax2.plot([], [], "x", color="grey", label="against the peak σ1 instead")
